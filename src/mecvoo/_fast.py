@@ -99,57 +99,64 @@ def use_numba(engine: str, inputs: Any) -> bool:
 
 
 @lru_cache(maxsize=32)
-def _loop(compiled, inputs):  # inputs(t, state, parameters, data), jitted
+def _loop(compiled, inputs):  # inputs(t, state, parameters, data), jitted, or None
     """Generate and compile the RK4 loop of one body for one model and one force function.
 
-    The stages live in buffers allocated once (allocating small arrays at every stage costs
-    about a third of the step).
+    The right-hand side is written into the loop as straight-line code, once per RK4 stage
+    (no call, no tuple of results, the stages in buffers allocated once), and its values that
+    depend on the parameters alone (``1/m``, the inverse inertia, ``cos(alpha_F)`` ...) are
+    computed once before the time loop. Every value is computed by the same operations in the
+    same order as in the batched loop, so that the two agree bit for bit.
     """
-    n_states = compiled.n_states
-    n_parameters = len(compiled.model.parameters)
-    n_inputs = len(compiled.model.inputs)
-    arguments = ", ".join(
-        [f"s[{i}]" for i in range(n_states)] + [f"u[{i}]" for i in range(n_inputs)]
-        + [f"p[{i}]" for i in range(n_parameters)]
-    )  # fmt: skip
-    stores = "\n".join(f"    out[{i}] = d[{i}]" for i in range(n_states))
-    source = f"""
-def derivative(s, u, p, out):
-    d = rhs({arguments})
-{stores}
-
-
-def run(x0, params, data, t0, dt, steps, every, history):
-    n = x0.shape[0]
-    s = x0[:, 0].copy()
-    p = params[:, 0].copy()
-    stage = np.empty(n)
-    k1 = np.empty(n)
-    k2 = np.empty(n)
-    k3 = np.empty(n)
-    k4 = np.empty(n)
-    history[:, 0, 0] = s
-    for k in range(steps):
-        t = t0 + k * dt
-        derivative(s, inputs(t, s, p, data), p, k1)
-        for i in range(n):
-            stage[i] = s[i] + 0.5 * dt * k1[i]
-        derivative(stage, inputs(t + 0.5 * dt, stage, p, data), p, k2)
-        for i in range(n):
-            stage[i] = s[i] + 0.5 * dt * k2[i]
-        derivative(stage, inputs(t + 0.5 * dt, stage, p, data), p, k3)
-        for i in range(n):
-            stage[i] = s[i] + dt * k3[i]
-        derivative(stage, inputs(t + dt, stage, p, data), p, k4)
-        for i in range(n):
-            s[i] = s[i] + (dt / 6.0) * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
-        if (k + 1) % every == 0:
-            history[:, (k + 1) // every, 0] = s
-"""
-    namespace = {"np": np, "rhs": numba.njit(compiled.scalar), "inputs": inputs}
+    source, names = _single_program(compiled, inputs is not None)
+    namespace = {"np": np, "inputs": inputs, **names}
     exec(compile(source, f"<mecvoo rk4 loop for {compiled.model.name}>", "exec"), namespace)
-    namespace["derivative"] = numba.njit(namespace["derivative"])
-    return numba.njit(namespace["run"])
+    return numba.njit(error_model="numpy")(namespace["run"])
+
+
+def _single_program(compiled, with_inputs: bool) -> tuple[str, dict]:
+    """The source of the one-body loop ``run(x0, params, data, t0, dt, steps, every,
+    history)`` and the names it refers to (see :func:`_loop`)."""
+    program = _program(compiled, vector=False)
+    n = compiled.n_states
+    n_inputs = len(compiled.model.inputs)
+    code = program.code
+    parameters = program.arguments[n + n_inputs :]
+    used = set().union(*(program.used(value) for _, value in program.statements),
+                       *(program.used(value) for value in program.outputs))  # fmt: skip
+    lines = ["def run(x0, params, data, t0, dt, steps, every, history):",
+             "    s = x0[:, 0].copy()", "    p = params[:, 0].copy()"]  # fmt: skip
+    lines += [f"    v_{name} = p[{i}]" for i, name in enumerate(parameters) if name in used]
+    lines += [f"    v_{name} = {code(value)}" for name, value in program.setup]
+    lines += [f"    {name} = np.empty({n})" for name in ("stage", "k1", "k2", "k3", "k4")]
+    lines += ["    history[:, 0, 0] = s", "    for k in range(steps):", "        t = t0 + k * dt"]
+
+    def evaluate(state: str, time: str, out: str) -> list[str]:
+        body = []
+        if with_inputs:
+            body.append(f"value = inputs({time}, {state}, p, data)")
+        for i, name in enumerate(program.arguments[n : n + n_inputs]):
+            if name in used:
+                body.append(f"v_{name} = value[{i}]" if with_inputs else f"v_{name} = 0.0")
+        body += [f"v_{name} = {state}[{i}]" for i, name in enumerate(program.arguments[:n])
+                 if name in used]  # fmt: skip
+        body += [f"v_{name} = {code(value)}" for name, value in program.varying]
+        body += [f"{out}[{i}] = {code(value)}" for i, value in enumerate(program.outputs)]
+        return ["        " + line for line in body]
+
+    def update(target: str, value: str) -> list[str]:
+        return [f"        for i in range({n}):", f"            {target} = {value}"]
+
+    lines += evaluate("s", "t", "k1")
+    lines += update("stage[i]", "s[i] + 0.5 * dt * k1[i]")
+    lines += evaluate("stage", "t + 0.5 * dt", "k2")
+    lines += update("stage[i]", "s[i] + 0.5 * dt * k2[i]")
+    lines += evaluate("stage", "t + 0.5 * dt", "k3")
+    lines += update("stage[i]", "s[i] + dt * k3[i]")
+    lines += evaluate("stage", "t + dt", "k4")
+    lines += update("s[i]", "s[i] + (dt / 6.0) * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])")
+    lines += ["        if (k + 1) % every == 0:", "            history[:, (k + 1) // every, 0] = s"]
+    return "\n".join(lines) + "\n", program.names
 
 
 def _with_data(inputs, count: int):
@@ -324,6 +331,57 @@ def _boolean(node: ast.AST) -> bool:
     )
 
 
+class _Program:
+    """The lambdified right-hand side of a model as statements: ``arguments`` (names of the
+    states, inputs and parameters), ``statements`` ``[(name, expression)]`` -- split into
+    ``setup`` (values of the parameters alone) and ``varying`` -- and the ``outputs``
+    expressions; ``code(node)`` prints an expression with the variables renamed ``v_...``
+    (and, with vector math, the calls routed through the libmvec intrinsics), ``names`` the
+    functions the code calls."""
+
+    def __init__(self, compiled, vector: bool) -> None:
+        function = compiled.scalar
+        tree = ast.parse(inspect.getsource(function)).body[0]
+        self.arguments = [a.arg for a in tree.args.args]
+        self.called = {n.func.id for n in ast.walk(tree) if isinstance(n, ast.Call)}
+        self.rename = _Rename(self.called, vector)
+        *assignments, result = tree.body
+        if not isinstance(result, ast.Return) or not all(
+            isinstance(a, ast.Assign) and len(a.targets) == 1
+            and isinstance(a.targets[0], ast.Name)
+            for a in assignments
+        ):  # fmt: skip
+            raise TypeError(f"unexpected lambdified right-hand side of {compiled.model.name}")
+        value = result.value
+        self.outputs = value.elts if isinstance(value, ast.Tuple) else [value]
+        self.statements = [(a.targets[0].id, a.value) for a in assignments]
+        fixed = set(self.arguments[compiled.n_states + len(compiled.model.inputs) :])
+        self.setup, self.varying = [], []
+        for name, expression in self.statements:
+            if self.used(expression) <= fixed:
+                fixed.add(name)
+                self.setup.append((name, expression))
+            else:
+                self.varying.append((name, expression))
+        globals_ = function.__globals__
+        self.names = {name: globals_[name] for name in self.called
+                      if name not in _VECTOR_FUNCTIONS or not vector}  # fmt: skip
+        if vector:
+            self.names.update({f"vm_{name}": _vector_intrinsic(name) for name in _VECTOR_FUNCTIONS})
+
+    def used(self, node: ast.AST) -> set[str]:
+        """The variables an expression reads."""
+        return {n.id for n in ast.walk(node) if isinstance(n, ast.Name) and n.id not in self.called}
+
+    def code(self, node: ast.AST) -> str:
+        return ast.unparse(self.rename.visit(ast.parse(ast.unparse(node), mode="eval").body))
+
+
+@lru_cache(maxsize=32)
+def _program(compiled, vector: bool) -> _Program:
+    return _Program(compiled, vector)
+
+
 @lru_cache(maxsize=32)
 def _block_program(compiled, vector: bool) -> tuple[str, int, dict]:
     """The source of ``rhs_block(w)`` for one model, the number of workspace rows it needs for
@@ -336,31 +394,9 @@ def _block_program(compiled, vector: bool) -> tuple[str, int, dict]:
     loop of its own: when every body of the block is in the same branch, that branch alone
     runs as a vector loop; otherwise the chain runs body by body.
     """
-    function = compiled.scalar
-    tree = ast.parse(inspect.getsource(function)).body[0]
-    arguments = [a.arg for a in tree.args.args]
-    globals_ = function.__globals__
-    called = {n.func.id for n in ast.walk(tree) if isinstance(n, ast.Call)}
-    rename = _Rename(called, vector)
-    *assignments, result = tree.body
-    if not isinstance(result, ast.Return) or not all(
-        isinstance(a, ast.Assign) and len(a.targets) == 1 and isinstance(a.targets[0], ast.Name)
-        for a in assignments
-    ):
-        raise TypeError(f"unexpected lambdified right-hand side of {compiled.model.name}")
-    outputs = result.value.elts if isinstance(result.value, ast.Tuple) else [result.value]
-    statements = [(a.targets[0].id, a.value) for a in assignments]
-
-    # values of the parameters alone are computed once per block (the first segment)
-    fixed = set(arguments[compiled.n_states + len(compiled.model.inputs) :])
-    setup, varying = [], []
-    for name, value in statements:
-        names = {n.id for n in ast.walk(value) if isinstance(n, ast.Name) and n.id not in called}
-        if names <= fixed:
-            fixed.add(name)
-            setup.append((name, value))
-        else:
-            varying.append((name, value))
+    program = _program(compiled, vector)
+    arguments, statements, outputs = program.arguments, program.statements, program.outputs
+    setup, varying, used, code = program.setup, program.varying, program.used, program.code
     # then runs of plain statements, and single piecewise statements with calls
     segments: list[tuple[str, list]] = [("plain", setup)]
     for name, value in varying:
@@ -377,9 +413,6 @@ def _block_program(compiled, vector: bool) -> tuple[str, int, dict]:
     else:
         segments.append(("plain", results))
 
-    def used(node: ast.AST) -> set[str]:
-        return {n.id for n in ast.walk(node) if isinstance(n, ast.Name) and n.id not in called}
-
     boolean = {name for name, value in statements if _boolean(value)}
     defined_in = {}
     for k, (_, items) in enumerate(segments):
@@ -392,9 +425,6 @@ def _block_program(compiled, vector: bool) -> tuple[str, int, dict]:
             for name in sorted(used(item[1])):  # sorted: the same source in every process
                 if name in defined_in and defined_in[name] < k and name not in rows:
                     rows[name] = len(rows)
-
-    def code(node: ast.AST) -> str:
-        return ast.unparse(rename.visit(ast.parse(ast.unparse(node), mode="eval").body))
 
     def loads(names: set[str], local: set[str]) -> list[str]:
         lines = []
@@ -454,10 +484,7 @@ def _block_program(compiled, vector: bool) -> tuple[str, int, dict]:
                 if name in rows else ["pass"],
                 "        ",
             )  # fmt: skip
-    names = {name: globals_[name] for name in called if name not in _VECTOR_FUNCTIONS or not vector}
-    if vector:
-        names.update({f"vm_{name}": _vector_intrinsic(name) for name in _VECTOR_FUNCTIONS})
-    return "\n".join(lines) + "\n", len(rows), names
+    return "\n".join(lines) + "\n", len(rows), program.names
 
 
 def _offset(region: str, row: int) -> str:
