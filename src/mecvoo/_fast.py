@@ -99,7 +99,7 @@ def use_numba(engine: str, inputs: Any) -> bool:
 
 
 @lru_cache(maxsize=32)
-def _loop(compiled, inputs):  # inputs(t, state, parameters, data), jitted, or None
+def _loop(compiled, inputs, exponents: tuple = ()):  # inputs(t, state, parameters, data)
     """Generate and compile the RK4 loop of one body for one model and one force function.
 
     The right-hand side is written into the loop as straight-line code, once per RK4 stage
@@ -108,16 +108,16 @@ def _loop(compiled, inputs):  # inputs(t, state, parameters, data), jitted, or N
     computed once before the time loop. Every value is computed by the same operations in the
     same order as in the batched loop, so that the two agree bit for bit.
     """
-    source, names = _single_program(compiled, inputs is not None)
+    source, names = _single_program(compiled, inputs is not None, exponents)
     namespace = {"np": np, "inputs": inputs, **names}
     exec(compile(source, f"<mecvoo rk4 loop for {compiled.model.name}>", "exec"), namespace)
     return numba.njit(error_model="numpy")(namespace["run"])
 
 
-def _single_program(compiled, with_inputs: bool) -> tuple[str, dict]:
+def _single_program(compiled, with_inputs: bool, exponents: tuple = ()) -> tuple[str, dict]:
     """The source of the one-body loop ``run(x0, params, data, t0, dt, steps, every,
     history)`` and the names it refers to (see :func:`_loop`)."""
-    program = _program(compiled, vector=False)
+    program = _program(compiled, False, exponents)
     n = compiled.n_states
     n_inputs = len(compiled.model.inputs)
     code = program.code
@@ -277,10 +277,16 @@ def _vector_intrinsic(name: str):
 
 class _Rename(ast.NodeTransformer):
     """Prefix every variable of the lambdified function (``w``, ``p``, ``k`` ... are state and
-    parameter names) and, with vector math, route calls and ``**`` through the intrinsics."""
+    parameter names) and, with vector math, route calls and ``**`` through the intrinsics.
 
-    def __init__(self, functions: set[str], vector: bool) -> None:
+    ``exponents`` maps parameters to the value 0.0 or 1.0 every body of the run has: a power
+    ``x ** n`` by such a parameter is written ``1.0`` or ``x`` (the C library's ``pow(x, 0)``
+    is 1 and ``pow(x, 1)`` is ``x`` exactly, NaN included: the same results, without the call).
+    """
+
+    def __init__(self, functions: set[str], vector: bool, exponents: dict | None = None) -> None:
         self.functions, self.vector = functions, vector
+        self.exponents = exponents or {}
 
     def visit_Name(self, node: ast.Name) -> ast.AST:
         if node.id in self.functions:
@@ -289,6 +295,12 @@ class _Rename(ast.NodeTransformer):
         return ast.copy_location(ast.Name(f"v_{node.id}", node.ctx), node)
 
     def visit_BinOp(self, node: ast.BinOp) -> ast.AST:
+        if isinstance(node.op, ast.Pow) and isinstance(node.right, ast.Name):
+            value = self.exponents.get(node.right.id)
+            if value == 0.0:
+                return ast.copy_location(ast.Constant(1.0), node)
+            if value == 1.0:
+                return self.visit(node.left)
         self.generic_visit(node)
         if self.vector and isinstance(node.op, ast.Pow) and not _integer(node.right):
             call = ast.Call(ast.Name("vm_pow", ast.Load()), [node.left, node.right], [])
@@ -339,12 +351,20 @@ class _Program:
     (and, with vector math, the calls routed through the libmvec intrinsics), ``names`` the
     functions the code calls."""
 
-    def __init__(self, compiled, vector: bool) -> None:
+    def __init__(self, compiled, vector: bool, exponents: tuple = ()) -> None:
         function = compiled.scalar
         tree = ast.parse(inspect.getsource(function)).body[0]
         self.arguments = [a.arg for a in tree.args.args]
         self.called = {n.func.id for n in ast.walk(tree) if isinstance(n, ast.Call)}
-        self.rename = _Rename(self.called, vector)
+        self.rename = _Rename(self.called, vector, dict(exponents))
+        parameters = self.arguments[compiled.n_states + len(compiled.model.inputs) :]
+        #: the parameters that are exponents of a power (``(V/V_e)**n_V``), by position
+        self.exponents = {
+            node.right.id: parameters.index(node.right.id)
+            for node in ast.walk(tree)
+            if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow)
+            and isinstance(node.right, ast.Name) and node.right.id in parameters
+        }  # fmt: skip
         *assignments, result = tree.body
         if not isinstance(result, ast.Return) or not all(
             isinstance(a, ast.Assign) and len(a.targets) == 1
@@ -378,12 +398,25 @@ class _Program:
 
 
 @lru_cache(maxsize=32)
-def _program(compiled, vector: bool) -> _Program:
-    return _Program(compiled, vector)
+def _program(compiled, vector: bool, exponents: tuple = ()) -> _Program:
+    return _Program(compiled, vector, exponents)
+
+
+def _fixed_exponents(compiled, params: np.ndarray) -> tuple:
+    """``((name, value), ...)`` for the exponent parameters (:class:`_Program`) that are 0.0
+    or 1.0 for every body of ``params`` (n_parameters, bodies): the jet's thrust law
+    ``(V/V_e)**0 (rho/rho_e)**1`` is then compiled without ``pow``."""
+    fixed = []
+    for name, row in sorted(_program(compiled, False).exponents.items()):
+        values = params[row]
+        first = float(values[0]) if values.size else None
+        if first in (0.0, 1.0) and (values.size == 1 or (values == first).all()):
+            fixed.append((name, first))
+    return tuple(fixed)
 
 
 @lru_cache(maxsize=32)
-def _block_program(compiled, vector: bool) -> tuple[str, int, dict]:
+def _block_program(compiled, vector: bool, exponents: tuple = ()) -> tuple[str, int, dict]:
     """The source of ``rhs_block(w)`` for one model, the number of workspace rows it needs for
     intermediate values, and the names it refers to.
 
@@ -394,7 +427,7 @@ def _block_program(compiled, vector: bool) -> tuple[str, int, dict]:
     loop of its own: when every body of the block is in the same branch, that branch alone
     runs as a vector loop; otherwise the chain runs body by body.
     """
-    program = _program(compiled, vector)
+    program = _program(compiled, vector, exponents)
     arguments, statements, outputs = program.arguments, program.statements, program.outputs
     setup, varying, used, code = program.setup, program.varying, program.used, program.code
     # then runs of plain statements, and single piecewise statements with calls
@@ -493,7 +526,7 @@ def _offset(region: str, row: int) -> str:
 
 
 @lru_cache(maxsize=32)
-def _block_loop(compiled, inputs, vector: bool, cache: bool = True):
+def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: tuple = ()):
     """Generate and compile the batched RK4 loop (see the module docstring).
 
     The workspace of a block is one array of rows of ``BLOCK`` values: the state ``S``, the
@@ -505,7 +538,7 @@ def _block_loop(compiled, inputs, vector: bool, cache: bool = True):
     n = compiled.n_states
     n_inputs = len(compiled.model.inputs)
     n_parameters = len(compiled.model.parameters)
-    source, n_tmp, names = _block_program(compiled, vector)
+    source, n_tmp, names = _block_program(compiled, vector, exponents)
     layout = {"S": n, "X": n, "U": n_inputs, "P": n_parameters, "OUT": n, "K1": n, "K2": n,
               "K3": n, "TMP": n_tmp}  # fmt: skip
     start, row = {}, 0
@@ -668,13 +701,14 @@ def rk4(compiled, inputs, state, params, t0, dt, steps, every, vector=None) -> n
     p = np.ascontiguousarray(params.reshape(params.shape[0], -1))
     history = np.empty((x0.shape[0], steps // every + 1, x0.shape[1]))
     data = np.asarray(getattr(inputs, "data", np.zeros(1)), dtype=float)
+    exponents = _fixed_exponents(compiled, p)
+    kernel = None if inputs is None else _with_data(inputs, len(compiled.model.inputs))
     if batch:
-        kernel = None if inputs is None else _with_data(inputs, len(compiled.model.inputs))
         vector = vector_math() if vector is None else (vector and vector_math())
-        loop = _block_loop(compiled, kernel, vector)
+        loop = _block_loop(compiled, kernel, vector, exponents=exponents)
         if x0.shape[1]:  # the block size is an argument: a literal trip count is unrolled
             loop(x0, p, data, float(t0), float(dt), int(steps), int(every), history, BLOCK)
     else:
-        loop = _loop(compiled, _with_data(inputs, len(compiled.model.inputs)))
+        loop = _loop(compiled, kernel, exponents)
         loop(x0, p, data, float(t0), float(dt), int(steps), int(every), history)
     return history.reshape((x0.shape[0], steps // every + 1, *batch))

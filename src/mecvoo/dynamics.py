@@ -353,35 +353,60 @@ def _check_mass_properties(params: np.ndarray, names: tuple[str, ...]) -> None:
     """Reject a mass that is not positive and an inertia tensor that no body can have: not
     positive definite, or principal moments that violate the triangle inequality
     (``I1 + I2 >= I3`` for every ordering, since ``I1 + I2 - I3 = 2 integral of z^2 dm``)."""
-    values = dict(zip(names, params.reshape(params.shape[0], -1), strict=True))
-    mass = values["m"]
+    flat = params.reshape(params.shape[0], -1)
+    rows = _mass_rows(names)  # products of inertia a model omits (None) are zero
+    if flat.shape[1] == 1:  # one body (every simulate call of a flight): the verdict is cached
+        column = flat[:, 0].tolist()
+        error, warning = _mass_verdict_of_one(
+            tuple(0.0 if row is None else column[row] for row in rows)
+        )
+    else:
+        zero = np.zeros(flat.shape[1])
+        error, warning = _mass_verdict(np.array([zero if row is None else flat[row]
+                                                 for row in rows]))  # fmt: skip
+    if error is not None:
+        raise ValueError(error)
+    if warning is not None:
+        warnings.warn(warning, ValidityWarning, stacklevel=4)
+
+
+_MASS = ("m", "Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
+
+
+@lru_cache(maxsize=64)
+def _mass_rows(names: tuple[str, ...]) -> tuple[int | None, ...]:
+    return tuple(names.index(name) if name in names else None for name in _MASS)
+
+
+@lru_cache(maxsize=256)
+def _mass_verdict_of_one(components: tuple[float, ...]) -> tuple[str | None, str | None]:
+    return _mass_verdict(np.array(components)[:, None])
+
+
+def _mass_verdict(components: np.ndarray) -> tuple[str | None, str | None]:
+    """``(error, warning)`` messages (or None) about the masses and inertia tensors of
+    ``components`` (m, Ixx, Iyy, Izz, Ixy, Ixz, Iyz) x bodies (see _check_mass_properties)."""
+    mass, ixx, iyy, izz, ixy, ixz, iyz = components
 
     def where(k: int) -> str:
         return f" (body {k})" if mass.size > 1 else ""
 
-    def products(name: str) -> np.ndarray:  # products of inertia a model omits are zero
-        return values[name] if name in values else np.zeros_like(mass)
-
     bad = ~(mass > 0) | ~np.isfinite(mass)
     if bad.any():
         k = int(np.argmax(bad))
-        raise ValueError(
-            f"parameters: m must be a positive mass in kg, got {float(mass[k])!r}{where(k)}"
-        )
-    rows = [["Ixx", "Ixy", "Ixz"], ["Ixy", "Iyy", "Iyz"], ["Ixz", "Iyz", "Izz"]]
+        mass_text = f"{float(mass[k])!r}{where(k)}"
+        return f"parameters: m must be a positive mass in kg, got {mass_text}", None
+    # (bodies, 3, 3): [[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]]
     tensor = np.stack(
-        [
-            np.stack([products(n) if i == j else -products(n) for j, n in enumerate(row)], -1)
-            for i, row in enumerate(rows)
-        ],
+        [np.stack([ixx, -ixy, -ixz], -1), np.stack([-ixy, iyy, -iyz], -1),
+         np.stack([-ixz, -iyz, izz], -1)],
         axis=-2,
-    )  # (bodies, 3, 3): [[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]]
+    )  # fmt: skip
     finite = np.isfinite(tensor).all(axis=(1, 2))
     if not finite.all():
         k = int(np.argmax(~finite))
-        raise ValueError(
-            f"parameters: the inertia tensor must be finite, got {tensor[k].tolist()}{where(k)}"
-        )
+        return (f"parameters: the inertia tensor must be finite, got {tensor[k].tolist()}"
+                f"{where(k)}"), None  # fmt: skip
     principal = np.linalg.eigvalsh(tensor)  # ascending
     not_definite = principal[:, 0] <= 0
     # I1 + I2 - I3 relative to I3: negative is impossible; slightly negative is what rounded
@@ -396,19 +421,18 @@ def _check_mass_properties(params: np.ndarray, names: tuple[str, ...]) -> None:
             if not_definite[k]
             else f"violates the triangle inequality I1 + I2 >= I3 by {-excess[k]:.1%}"
         )
-        raise ValueError(
+        return (
             f"parameters: the inertia tensor [[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], "
             f"[-Ixz, -Iyz, Izz]] {what} (principal moments {moments} kg m^2){where(k)}"
-        )
+        ), None
     if np.any(excess < -1e-12):
         k = int(np.argmax(excess < -1e-12))
-        warnings.warn(
+        return None, (
             f"parameters: the principal moments of inertia violate the triangle inequality "
             f"I1 + I2 >= I3 by {-excess[k]:.2%} (no rigid body has them: rounded or mixed "
-            f"data?){where(k)}; simulated as given",
-            ValidityWarning,
-            stacklevel=4,
+            f"data?){where(k)}; simulated as given"
         )
+    return None, None
 
 
 #: The triangle inequality of the principal moments may fail by this fraction of I3 (with a
@@ -582,9 +606,10 @@ def simulate(
     _check_mass_properties(params, model.parameter_names)
     batch = state.shape[1:]
     try:
-        if params.ndim - 1 < len(batch):  # scalars: one value for every body
-            params = params.reshape(params.shape + (1,) * (len(batch) - params.ndim + 1))
-        params = np.broadcast_to(params, (params.shape[0], *batch))
+        if params.shape[1:] != batch:  # (one body: an array (n_parameters,) as given)
+            if params.ndim - 1 < len(batch):  # scalars: one value for every body
+                params = params.reshape(params.shape + (1,) * (len(batch) - params.ndim + 1))
+            params = np.broadcast_to(params, (params.shape[0], *batch))
     except ValueError as error:
         raise ValueError(
             f"parameters of batch shape {params.shape[1:]} do not match the states' {batch}"
@@ -616,7 +641,7 @@ def simulate(
 
 def _inputs_function(inputs: Callable | None, batch: tuple, model: Any):
     """The model's inputs at a time, checked: shape (n_inputs, *batch), finite."""
-    names = tuple(str(symbol) for symbol in model.inputs)
+    names = _names(model.inputs)
     zero = np.zeros((len(names), *batch))
 
     def applied(t: float, x: np.ndarray, params: np.ndarray) -> np.ndarray:
@@ -632,6 +657,11 @@ def _inputs_function(inputs: Callable | None, batch: tuple, model: Any):
         return value
 
     return applied
+
+
+@lru_cache(maxsize=64)
+def _names(symbols: tuple) -> tuple[str, ...]:
+    return tuple(str(symbol) for symbol in symbols)  # printing: ~20 us a symbol
 
 
 def _rk4_numpy(compiled, inputs, state, params, t0, dt, steps, output_every) -> np.ndarray:
