@@ -224,3 +224,100 @@ def test_a_new_process_loads_the_batch_loop_from_the_disk_cache(tmp_path):
     assert len(modules) == 1  # the same source in both processes
     assert list((tmp_path / "cache" / "__pycache__").glob(f"{modules[0].stem}.run-*.nbi"))
     np.testing.assert_array_equal(np.load(tmp_path / "1.npy"), np.load(tmp_path / "2.npy"))
+
+
+# --- force functions written into the loops; exponents fixed by the parameters --------------
+
+GAIN = -2.0  # a negative number of the module: (-2.0) ** 2 is 4, not -4
+
+
+def straight(t, state, parameters):
+    """Straight-line code that the loops take into the program: the reference is the same
+    function called by the loop (numba's compilation of it) and numpy's evaluation."""
+    speed = np.sqrt(state[3] * state[3] + state[4] * state[4] + state[5] * state[5])
+    angle = np.arctan2(state[5], state[3])
+    spring_x, spring_z = GAIN**2 * 50.0 * state[0], -GAIN * 100.0 * state[2]
+    return np.array([
+        -spring_x - 3.0 * speed * state[3], -60.0 * state[1] - 3.0 * speed * state[4],
+        -spring_z - 3.0 * speed * state[5] + parameters[0] * 9.80665, -50.0 * state[9],
+        -80.0 * state[7] - 40.0 * angle - 60.0 * state[10], 30.0 * np.sin(t) - 40.0 * state[11],
+    ])  # fmt: skip
+
+
+straight_forces = numba.njit(straight)
+
+
+def test_a_straight_line_force_function_is_written_into_the_program():
+    compiled = rigid_body("euler").compile()
+    statements, inputs = _fast._force_program(straight_forces, compiled)
+    assert ("f_spring_x", "(-2.0) ** 2 * 50.0 * x_n") in statements
+    assert ("f_angle", "atan2(w, u)") in statements
+    assert inputs[5] == "30.0 * sin(t) - 40.0 * r"
+
+
+def test_a_force_function_with_a_branch_is_called_as_it_is():
+    @numba.njit
+    def branching(t, state, parameters):
+        if t < 0.5:
+            return np.array([0.0, 0.0, 100.0, 0.0, 0.0, 0.0])
+        return np.zeros(6)
+
+    assert _fast._force_program(branching, rigid_body("euler").compile()) is None
+    run = simulate(rigid_body("euler"), rigid_states(1)[:, 0], 1.0, RIGID, branching,
+                   dt=0.01, engine="numba")  # fmt: skip
+    slow = simulate(rigid_body("euler"), rigid_states(1)[:, 0], 1.0, RIGID, branching.py_func,
+                    dt=0.01, engine="numpy")  # fmt: skip
+    np.testing.assert_allclose(run.states, slow.states, rtol=0, atol=1e-12)
+
+
+def test_the_written_forces_give_the_called_function_s_results_bitwise(monkeypatch):
+    compiled = rigid_body("euler").compile()
+    states = rigid_states(70)
+    params = np.repeat(RIGID[:, None], 70, axis=1)
+    written = (
+        _fast.rk4(compiled, straight_forces, states[:, 3], params[:, 3], 0.0, 0.01, 300, 300),
+        _fast.rk4(compiled, straight_forces, states, params, 0.0, 0.01, 300, 300, vector=False),
+    )
+    monkeypatch.setattr(_fast, "_force_program", lambda inputs, compiled: None)
+    called = (
+        _fast.rk4(compiled, straight_forces, states[:, 3], params[:, 3], 0.0, 0.01, 300, 300),
+        _fast.rk4(compiled, straight_forces, states, params, 0.0, 0.01, 300, 300, vector=False),
+    )
+    for mine, reference in zip(written, called, strict=True):
+        assert np.isfinite(reference).all()
+        np.testing.assert_array_equal(mine, reference)
+    # and numpy's evaluation of the same function, an independent compilation (metres, m/s)
+    slow = simulate(rigid_body("euler"), states[:, :5], 3.0, params[:, :5], straight,
+                    dt=0.01, engine="numpy", output_every=300)  # fmt: skip
+    assert np.abs(slow.states[:, -1] - written[1][:, -1, :5]).max() < 1e-9
+
+
+@pytest.mark.parametrize(("n_V", "n_rho"), [(0.0, 1.0), (1.0, 0.0), (0.7, 1.3)])
+def test_exponent_parameters_of_zero_and_one_compile_without_pow_bitwise(aircraft, n_V, n_rho):
+    model, states, params = aircraft
+    compiled = model.compile()
+    names = model.parameter_names
+    params = params.copy()
+    params[names.index("n_V")], params[names.index("n_rho")] = n_V, n_rho
+    fixed = _fast._fixed_exponents(compiled, params)
+    assert fixed == tuple((name, value) for name, value in (("n_V", n_V), ("n_rho", n_rho))
+                          if value in (0.0, 1.0))  # fmt: skip
+    source, _ = _fast._single_program(compiled, False, fixed)
+    assert ("** v_n_V" in source) == (n_V not in (0.0, 1.0))
+    assert ("** v_n_rho" in source) == (n_rho not in (0.0, 1.0))
+    if not fixed:
+        return
+    general = _fast._loop(compiled, None, ())  # pow(x, n) for every exponent
+    x0 = np.ascontiguousarray(states[:, :1])
+    p = np.ascontiguousarray(params[:, :1])
+    histories = []
+    for exponents in ((), fixed):
+        history = np.empty((12, 2, 1))
+        loop = general if not exponents else _fast._loop(compiled, None, exponents)
+        loop(x0, p, np.zeros(1), 0.0, 0.02, 200, 200, history)
+        histories.append(history)
+    assert np.isfinite(histories[0]).all()
+    np.testing.assert_array_equal(histories[1], histories[0])
+    mixed = params[:, :2].copy()
+    mixed[names.index("n_V"), 1] = 0.5  # not every body: no fixed exponent
+    assert dict(_fast._fixed_exponents(compiled, mixed)).get("n_V") is None

@@ -38,6 +38,7 @@ import math
 import os
 import platform
 import sys
+import textwrap
 from functools import cache, lru_cache
 from pathlib import Path
 from typing import Any
@@ -99,7 +100,7 @@ def use_numba(engine: str, inputs: Any) -> bool:
 
 
 @lru_cache(maxsize=32)
-def _loop(compiled, inputs, exponents: tuple = ()):  # inputs(t, state, parameters, data)
+def _loop(compiled, inputs, exponents: tuple = (), forces=None):  # inputs(t, x, p, data)
     """Generate and compile the RK4 loop of one body for one model and one force function.
 
     The right-hand side is written into the loop as straight-line code, once per RK4 stage
@@ -108,16 +109,17 @@ def _loop(compiled, inputs, exponents: tuple = ()):  # inputs(t, state, paramete
     computed once before the time loop. Every value is computed by the same operations in the
     same order as in the batched loop, so that the two agree bit for bit.
     """
-    source, names = _single_program(compiled, inputs is not None, exponents)
+    source, names = _single_program(compiled, inputs is not None, exponents, forces)
     namespace = {"np": np, "inputs": inputs, **names}
     exec(compile(source, f"<mecvoo rk4 loop for {compiled.model.name}>", "exec"), namespace)
     return numba.njit(error_model="numpy")(namespace["run"])
 
 
-def _single_program(compiled, with_inputs: bool, exponents: tuple = ()) -> tuple[str, dict]:
+def _single_program(compiled, with_inputs: bool, exponents: tuple = (),
+                    forces=None) -> tuple[str, dict]:  # fmt: skip
     """The source of the one-body loop ``run(x0, params, data, t0, dt, steps, every,
     history)`` and the names it refers to (see :func:`_loop`)."""
-    program = _program(compiled, False, exponents)
+    program = _program(compiled, False, exponents, forces)
     n = compiled.n_states
     n_inputs = len(compiled.model.inputs)
     code = program.code
@@ -135,8 +137,10 @@ def _single_program(compiled, with_inputs: bool, exponents: tuple = ()) -> tuple
         body = []
         if with_inputs:
             body.append(f"value = inputs({time}, {state}, p, data)")
+        if "t" in used:
+            body.append(f"v_t = {time}")
         for i, name in enumerate(program.arguments[n : n + n_inputs]):
-            if name in used:
+            if name in used and name not in program.computed:
                 body.append(f"v_{name} = value[{i}]" if with_inputs else f"v_{name} = 0.0")
         body += [f"v_{name} = {state}[{i}]" for i, name in enumerate(program.arguments[:n])
                  if name in used]  # fmt: skip
@@ -351,10 +355,20 @@ class _Program:
     (and, with vector math, the calls routed through the libmvec intrinsics), ``names`` the
     functions the code calls."""
 
-    def __init__(self, compiled, vector: bool, exponents: tuple = ()) -> None:
+    def __init__(self, compiled, vector: bool, exponents: tuple = (), forces=None) -> None:
         function = compiled.scalar
         tree = ast.parse(inspect.getsource(function)).body[0]
         self.arguments = [a.arg for a in tree.args.args]
+        #: the inputs computed by statements (a force function written into the program)
+        self.computed: set[str] = set()
+        if forces is not None:  # its statements, then the inputs, then the equations
+            statements, values = forces
+            inputs = self.arguments[compiled.n_states : compiled.n_states + len(values)]
+            tree.body[:0] = [
+                ast.parse(f"{name} = {value}").body[0]
+                for name, value in (*statements, *zip(inputs, values, strict=True))
+            ]
+            self.computed = set(inputs)
         self.called = {n.func.id for n in ast.walk(tree) if isinstance(n, ast.Call)}
         self.rename = _Rename(self.called, vector, dict(exponents))
         parameters = self.arguments[compiled.n_states + len(compiled.model.inputs) :]
@@ -383,7 +397,7 @@ class _Program:
                 self.setup.append((name, expression))
             else:
                 self.varying.append((name, expression))
-        globals_ = function.__globals__
+        globals_ = {**vars(math), **function.__globals__}
         self.names = {name: globals_[name] for name in self.called
                       if name not in _VECTOR_FUNCTIONS or not vector}  # fmt: skip
         if vector:
@@ -398,8 +412,159 @@ class _Program:
 
 
 @lru_cache(maxsize=32)
-def _program(compiled, vector: bool, exponents: tuple = ()) -> _Program:
-    return _Program(compiled, vector, exponents)
+def _program(compiled, vector: bool, exponents: tuple = (), forces=None) -> _Program:
+    return _Program(compiled, vector, exponents, forces)
+
+
+#: numpy and math functions a force function may call, by the math module's name
+_MATH_NAMES = {
+    "sqrt": "sqrt", "sin": "sin", "cos": "cos", "tan": "tan", "arcsin": "asin",
+    "arccos": "acos", "arctan": "atan", "arctan2": "atan2", "asin": "asin", "acos": "acos",
+    "atan": "atan", "atan2": "atan2", "exp": "exp", "expm1": "expm1", "log": "log",
+    "log1p": "log1p", "log10": "log10", "sinh": "sinh", "cosh": "cosh", "tanh": "tanh",
+    "hypot": "hypot",
+}  # fmt: skip
+
+
+class _NotStraight(Exception):
+    """A force function that is not straight-line arithmetic on its arguments."""
+
+
+@lru_cache(maxsize=32)
+def _force_program(inputs, compiled) -> tuple | None:
+    """A jitted ``inputs(t, state, parameters)`` as statements of the model's program:
+    ``((name, expression), ...)`` and the expressions of the inputs, in the names of the
+    lambdified right-hand side (``state[3]`` is ``u``, ``parameters[0]`` is ``m``, numbers of
+    the closure are written out, ``np.arctan2`` is ``atan2``), or None when the function is
+    not straight-line code (assignments, then ``return np.array([...])`` or a tuple of the
+    inputs) of numbers, arithmetic and the functions of ``_MATH_NAMES``.
+
+    The loops then evaluate the forces with the equations, in the same operations: a batch
+    vectorises them over its bodies, and one body allocates no array of inputs per stage.
+    """
+    function = getattr(inputs, "py_func", None)
+    try:
+        tree = ast.parse(textwrap.dedent(inspect.getsource(function))).body[0]
+        free = inspect.getclosurevars(function)
+    except (OSError, TypeError, SyntaxError, ValueError):
+        return None
+    scope = {**free.builtins, **free.globals, **free.nonlocals}
+    n, n_inputs = compiled.n_states, len(compiled.model.inputs)
+    arguments = [a.arg for a in ast.parse(inspect.getsource(compiled.scalar)).body[0].args.args]
+    if (not isinstance(tree, ast.FunctionDef) or len(tree.args.args) != 3 or tree.args.vararg
+            or tree.args.kwarg or tree.args.kwonlyargs or tree.args.defaults
+            or "t" in arguments):  # fmt: skip
+        return None
+    time, state, parameters = (a.arg for a in tree.args.args)
+    local: set[str] = set()
+
+    def translate(node: ast.AST) -> str:
+        return ast.unparse(_Straight(time, state, parameters, local, scope, arguments,
+                                     n, n_inputs).visit(node))  # fmt: skip
+
+    *body, result = tree.body
+    statements = []
+    try:
+        for statement in body:
+            if isinstance(statement, ast.Expr) and isinstance(statement.value, ast.Constant):
+                continue  # a docstring
+            if not isinstance(statement, ast.Assign) or len(statement.targets) != 1:
+                raise _NotStraight
+            target, value = statement.targets[0], statement.value
+            if isinstance(target, ast.Name):
+                pairs = [(target, value)]
+            elif (isinstance(target, ast.Tuple) and isinstance(value, ast.Tuple)
+                  and len(target.elts) == len(value.elts)
+                  and all(isinstance(e, ast.Name) for e in target.elts)):  # fmt: skip
+                pairs = list(zip(target.elts, value.elts, strict=True))
+            else:
+                raise _NotStraight
+            values = [translate(v) for _, v in pairs]  # before the names are bound
+            for (name, _), text in zip(pairs, values, strict=True):
+                local.add(name.id)
+                statements.append((f"f_{name.id}", text))
+        if not isinstance(result, ast.Return):
+            raise _NotStraight
+        value = result.value
+        if (isinstance(value, ast.Call) and len(value.args) == 1 and not value.keywords
+                and isinstance(value.func, ast.Attribute) and value.func.attr == "array"
+                and isinstance(value.func.value, ast.Name)
+                and scope.get(value.func.value.id) is np):  # fmt: skip
+            value = value.args[0]
+        if not isinstance(value, (ast.List, ast.Tuple)) or len(value.elts) != n_inputs:
+            raise _NotStraight
+        outputs = tuple(translate(element) for element in value.elts)
+    except _NotStraight:
+        return None
+    return tuple(statements), outputs
+
+
+class _Straight(ast.NodeTransformer):
+    """Translate one expression of a force function (see :func:`_force_program`)."""
+
+    def __init__(self, time, state, parameters, local, scope, arguments, n, n_inputs):
+        self.time, self.state, self.parameters = time, state, parameters
+        self.local, self.scope, self.arguments = local, scope, arguments
+        self.n, self.n_inputs = n, n_inputs
+
+    def generic_visit(self, node: ast.AST) -> ast.AST:
+        allowed = (ast.BinOp, ast.UnaryOp, ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow,
+                   ast.USub, ast.UAdd, ast.Load, ast.Constant)  # fmt: skip
+        if not isinstance(node, allowed):
+            raise _NotStraight
+        if isinstance(node, ast.Constant) and (
+            isinstance(node.value, bool) or not isinstance(node.value, (int, float))
+        ):
+            raise _NotStraight
+        return super().generic_visit(node)
+
+    def visit_Name(self, node: ast.Name) -> ast.AST:
+        if node.id in self.local:
+            return ast.Name(f"f_{node.id}", ast.Load())
+        if node.id == self.time:
+            return ast.Name("t", ast.Load())
+        value = self.scope.get(node.id)
+        if (
+            node.id in (self.state, self.parameters)
+            or isinstance(value, bool)
+            or not isinstance(value, (int, float))
+        ):
+            raise _NotStraight
+        if not math.isfinite(value):
+            raise _NotStraight
+        number = float(value) if isinstance(value, float) else int(value)
+        if math.copysign(1.0, number) < 0:  # -c, so that (-c) ** 2 keeps its parentheses
+            return ast.UnaryOp(ast.USub(), ast.Constant(-number))
+        return ast.Constant(number)  # a number of the closure or the module, frozen as numba does
+
+    def visit_Subscript(self, node: ast.Subscript) -> ast.AST:
+        index = node.slice
+        if not (isinstance(node.value, ast.Name) and isinstance(index, ast.Constant)
+                and type(index.value) is int and index.value >= 0):  # fmt: skip
+            raise _NotStraight
+        if node.value.id == self.state and index.value < self.n:
+            return ast.Name(self.arguments[index.value], ast.Load())
+        offset = self.n + self.n_inputs
+        if node.value.id == self.parameters and offset + index.value < len(self.arguments):
+            return ast.Name(self.arguments[offset + index.value], ast.Load())
+        raise _NotStraight
+
+    def visit_Call(self, node: ast.Call) -> ast.AST:
+        function = node.func
+        if isinstance(function, ast.Attribute) and isinstance(function.value, ast.Name):
+            module, name = self.scope.get(function.value.id), function.attr
+            known = module is np or module is math
+        elif isinstance(function, ast.Name):
+            name = function.id
+            value = self.scope.get(name)
+            known = value is not None and value in (getattr(np, name, None),
+                                                    getattr(math, name, None))  # fmt: skip
+        else:
+            known = False
+        if not known or name not in _MATH_NAMES or node.keywords:
+            raise _NotStraight
+        args = [self.visit(argument) for argument in node.args]
+        return ast.Call(ast.Name(_MATH_NAMES[name], ast.Load()), args, [])
 
 
 def _fixed_exponents(compiled, params: np.ndarray) -> tuple:
@@ -416,7 +581,8 @@ def _fixed_exponents(compiled, params: np.ndarray) -> tuple:
 
 
 @lru_cache(maxsize=32)
-def _block_program(compiled, vector: bool, exponents: tuple = ()) -> tuple[str, int, dict]:
+def _block_program(compiled, vector: bool, exponents: tuple = (),
+                   forces=None) -> tuple[str, int, dict]:  # fmt: skip
     """The source of ``rhs_block(w)`` for one model, the number of workspace rows it needs for
     intermediate values, and the names it refers to.
 
@@ -427,7 +593,7 @@ def _block_program(compiled, vector: bool, exponents: tuple = ()) -> tuple[str, 
     loop of its own: when every body of the block is in the same branch, that branch alone
     runs as a vector loop; otherwise the chain runs body by body.
     """
-    program = _program(compiled, vector, exponents)
+    program = _program(compiled, vector, exponents, forces)
     arguments, statements, outputs = program.arguments, program.statements, program.outputs
     setup, varying, used, code = program.setup, program.varying, program.used, program.code
     # then runs of plain statements, and single piecewise statements with calls
@@ -461,8 +627,8 @@ def _block_program(compiled, vector: bool, exponents: tuple = ()) -> tuple[str, 
 
     def loads(names: set[str], local: set[str]) -> list[str]:
         lines = []
-        for name in sorted(names - local):
-            if name in arguments:
+        for name in sorted(names - local - {"t"}):  # t: an argument of rhs_block
+            if name in arguments and name not in program.computed:
                 lines.append(f"v_{name} = w[{_offset('arg', arguments.index(name))} + j]")
             elif name in boolean:
                 lines.append(f"v_{name} = w[{_offset('tmp', rows[name])} + j] != 0.0")
@@ -481,7 +647,7 @@ def _block_program(compiled, vector: bool, exponents: tuple = ()) -> tuple[str, 
     lines = ["def setup_block(w, lanes):", "    pass"]
     for k, (kind, items) in enumerate(segments):
         if k == 1:
-            lines.append("\n\ndef rhs_block(w, lanes):")
+            lines.append("\n\ndef rhs_block(w, lanes, v_t):")
         if kind == "plain":
             needed = set().union(*(used(value) for _, value in items))
             local = {name for name, _ in items if isinstance(name, str)}
@@ -526,7 +692,8 @@ def _offset(region: str, row: int) -> str:
 
 
 @lru_cache(maxsize=32)
-def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: tuple = ()):
+def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: tuple = (),
+                forces=None):  # fmt: skip
     """Generate and compile the batched RK4 loop (see the module docstring).
 
     The workspace of a block is one array of rows of ``BLOCK`` values: the state ``S``, the
@@ -538,7 +705,7 @@ def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: t
     n = compiled.n_states
     n_inputs = len(compiled.model.inputs)
     n_parameters = len(compiled.model.parameters)
-    source, n_tmp, names = _block_program(compiled, vector, exponents)
+    source, n_tmp, names = _block_program(compiled, vector, exponents, forces)
     layout = {"S": n, "X": n, "U": n_inputs, "P": n_parameters, "OUT": n, "K1": n, "K2": n,
               "K3": n, "TMP": n_tmp}  # fmt: skip
     start, row = {}, 0
@@ -572,7 +739,7 @@ def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: t
     loop_source = f"""
 def stage(w, t, data, body_state, body_parameters, count, lanes):
     {fill_inputs}
-    rhs_block(w, lanes)
+    rhs_block(w, lanes, t)
 
 
 def fly_block(x0, params, data, t0, dt, steps, every, history, first, lanes):
@@ -702,13 +869,18 @@ def rk4(compiled, inputs, state, params, t0, dt, steps, every, vector=None) -> n
     history = np.empty((x0.shape[0], steps // every + 1, x0.shape[1]))
     data = np.asarray(getattr(inputs, "data", np.zeros(1)), dtype=float)
     exponents = _fixed_exponents(compiled, p)
-    kernel = None if inputs is None else _with_data(inputs, len(compiled.model.inputs))
+    forces = None
+    if inputs is not None and getattr(inputs, "kernel", None) is None and is_jitted(inputs):
+        forces = _force_program(inputs, compiled)  # None: called as it is
+    kernel = None
+    if inputs is not None and forces is None:
+        kernel = _with_data(inputs, len(compiled.model.inputs))
     if batch:
         vector = vector_math() if vector is None else (vector and vector_math())
-        loop = _block_loop(compiled, kernel, vector, exponents=exponents)
+        loop = _block_loop(compiled, kernel, vector, exponents=exponents, forces=forces)
         if x0.shape[1]:  # the block size is an argument: a literal trip count is unrolled
             loop(x0, p, data, float(t0), float(dt), int(steps), int(every), history, BLOCK)
     else:
-        loop = _loop(compiled, kernel, exponents)
+        loop = _loop(compiled, kernel, exponents, forces)
         loop(x0, p, data, float(t0), float(dt), int(steps), int(every), history)
     return history.reshape((x0.shape[0], steps // every + 1, *batch))
