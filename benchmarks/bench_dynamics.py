@@ -699,6 +699,13 @@ def main(argv: list[str] | None = None) -> int:
         "numba.njit(forces) vs forces on numpy arrays, 1000 random states: "
         f"{forces_check.value:.1e} relative ({forces_check.status})."
     )
+    written = _fast._force_program(forces_numba, model.compile()) is not None
+    say(
+        "The numba loops "
+        + ("take the force function's straight-line code into their program (a batch"
+           " vectorises it with the equations)." if written
+           else "call the force function body by body (not straight-line code).")
+    )  # fmt: skip
     say("One aircraft: that trim, +2 m/s, v = 1 m/s (sideslip), p = 0.05 rad/s.")
     print()
 

@@ -1,19 +1,30 @@
 """The optional numba engine (``pip install "mecvoo[fast]"``): the whole RK4 loop compiled.
 
-One body runs in a serial loop around the model's generated right-hand side (plain ``math``
-code from sympy's ``lambdify``). A batch runs in blocks of ``BLOCK`` bodies, the blocks in
-parallel (``numba.prange``): each block keeps its states, parameters, inputs, RK4 stages and
-the right-hand side's intermediate values as structure-of-arrays rows of one workspace, and
-evaluates every statement of the right-hand side for the whole block in an inner loop over
-the bodies that LLVM vectorises (4 bodies per AVX2 instruction). The transcendental functions
-of those loops (``sin cos tan asin acos atan atan2 exp log pow`` ...) are glibc's vector math
-library (libmvec), called through LLVM's vector-function ABI where it is available (Linux on
-x86-64 with AVX2 or SSE4); elsewhere they are the scalar ``math`` functions and only the
-arithmetic is vectorised. Everything here has a pure numpy twin in :mod:`mecvoo.dynamics`,
+One body runs in a serial loop with the model's generated right-hand side (plain ``math`` code
+from sympy's ``lambdify``) written into it once per RK4 stage, its values of the parameters
+alone computed once before the time loop. A batch runs in blocks of ``BLOCK`` bodies, the
+blocks in parallel (``numba.prange``): each block keeps its states, parameters, inputs, RK4
+stages and the right-hand side's intermediate values as structure-of-arrays rows of one
+workspace, and evaluates every statement of the right-hand side for the whole block in an inner
+loop over the bodies that LLVM vectorises (4 bodies per AVX2 instruction). The transcendental
+functions of those loops (``sin cos tan asin acos atan atan2 exp log pow`` ...) are glibc's
+vector math library (libmvec), called through LLVM's vector-function ABI where it is available
+(Linux on x86-64 with AVX2 or SSE4); elsewhere they are the scalar ``math`` functions and only
+the arithmetic is vectorised. Everything here has a pure numpy twin in :mod:`mecvoo.dynamics`,
 which is used when numba is absent.
 
+A jitted force function ``inputs(t, state, parameters)`` of straight-line code (assignments of
+arithmetic, numbers and ``numpy``/``math`` functions of the time, ``state[i]`` and
+``parameters[i]``, then ``return np.array([...])``) is translated into statements of the same
+program (:func:`_force_program`), so a batch evaluates it vectorised with the equations and
+one body allocates no array of inputs per stage; any other function is called as it is, body
+by body. Parameters that are exponents (``(rho/rho_e)**n_rho``) and are 0 or 1 for every body
+of a run are written as ``1`` and ``x`` (the jet's thrust law has no ``pow`` left).
+
 Results: with the scalar functions the block loop performs, for every body, the same
-operations in the same order as the one-body loop, so the two agree bit for bit; libmvec's
+operations in the same order as the one-body loop, so the two agree bit for bit (and the
+translations above change no result: the same operations, ``pow(x, 0) = 1`` and
+``pow(x, 1) = x`` exactly); libmvec's
 functions are accurate to 4 ulp (glibc manual, "Errors in Math Functions"), so with them a
 batch agrees with single runs to round-off. Either way a body's result depends only on its
 own initial state and parameters, not on its place in the batch, the batch size or the

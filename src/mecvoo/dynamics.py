@@ -570,8 +570,10 @@ def simulate(
     inputs : ``inputs(t, state, parameters) -> (n_inputs,)`` or ``(n_inputs, N)``, or None
         The model's inputs at each time (None: zero). A numba-jitted function
         (``numba.njit``) of one body's state and parameters runs inside the compiled loop
-        (``engine="numba"``); :func:`mecvoo.controls.control_inputs` builds one from steps and
-        doublets.
+        (``engine="numba"``) -- written into its program when it is straight-line code
+        (assignments, then ``return np.array([...])``), so that a batch vectorises it with
+        the equations -- and :func:`mecvoo.controls.control_inputs` builds one from steps
+        and doublets.
     dt : step [s] of the fixed-step RK4 (``method="rk4"``) and output interval of ``solve_ivp``
     method : "rk4", or any scipy ``solve_ivp`` method ("RK45", "DOP853", "LSODA" ...)
     output_every : keep every k-th RK4 step in the result (long batch runs need little memory)
