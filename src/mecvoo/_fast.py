@@ -121,6 +121,10 @@ def _loop(compiled, inputs, exponents: tuple = (), forces=None):  # inputs(t, x,
     same order as in the batched loop, so that the two agree bit for bit.
     """
     source, names = _single_program(compiled, inputs is not None, exponents, forces)
+    if inputs is None:  # on disk, as the batch loop: a new process loads the machine code
+        cached = _cached_loop(source, names, {}, {"run": ""})
+        if cached is not None:
+            return cached
     namespace = {"np": np, "inputs": inputs, **names}
     exec(compile(source, f"<mecvoo rk4 loop for {compiled.model.name}>", "exec"), namespace)
     return numba.njit(error_model="numpy")(namespace["run"])
@@ -141,35 +145,32 @@ def _single_program(compiled, with_inputs: bool, exponents: tuple = (),
              "    s = x0[:, 0].copy()", "    p = params[:, 0].copy()"]  # fmt: skip
     lines += [f"    v_{name} = p[{i}]" for i, name in enumerate(parameters) if name in used]
     lines += [f"    v_{name} = {code(value)}" for name, value in program.setup]
-    lines += [f"    {name} = np.empty({n})" for name in ("stage", "k1", "k2", "k3", "k4")]
+    lines += [f"    stage = np.empty({n})", f"    stages = np.empty((4, {n}))"]
     lines += ["    history[:, 0, 0] = s", "    for k in range(steps):", "        t = t0 + k * dt"]
-
-    def evaluate(state: str, time: str, out: str) -> list[str]:
-        body = []
-        if with_inputs:
-            body.append(f"value = inputs({time}, {state}, p, data)")
-        if "t" in used:
-            body.append(f"v_t = {time}")
-        for i, name in enumerate(program.arguments[n : n + n_inputs]):
-            if name in used and name not in program.computed:
-                body.append(f"v_{name} = value[{i}]" if with_inputs else f"v_{name} = 0.0")
-        body += [f"v_{name} = {state}[{i}]" for i, name in enumerate(program.arguments[:n])
-                 if name in used]  # fmt: skip
-        body += [f"v_{name} = {code(value)}" for name, value in program.varying]
-        body += [f"{out}[{i}] = {code(value)}" for i, value in enumerate(program.outputs)]
-        return ["        " + line for line in body]
-
-    def update(target: str, value: str) -> list[str]:
-        return [f"        for i in range({n}):", f"            {target} = {value}"]
-
-    lines += evaluate("s", "t", "k1")
-    lines += update("stage[i]", "s[i] + 0.5 * dt * k1[i]")
-    lines += evaluate("stage", "t + 0.5 * dt", "k2")
-    lines += update("stage[i]", "s[i] + 0.5 * dt * k2[i]")
-    lines += evaluate("stage", "t + 0.5 * dt", "k3")
-    lines += update("stage[i]", "s[i] + dt * k3[i]")
-    lines += evaluate("stage", "t + dt", "k4")
-    lines += update("s[i]", "s[i] + (dt / 6.0) * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])")
+    lines += [f"        for i in range({n}):", "            stage[i] = s[i]"]
+    # one copy of the right-hand side for the four stages (four copies compile twice as long)
+    lines += ["        for j in range(4):",
+              "            time = t if j == 0 else t + dt if j == 3 else t + 0.5 * dt"]  # fmt: skip
+    body = []
+    if with_inputs:
+        body.append("value = inputs(time, stage, p, data)")
+    if "t" in used:
+        body.append("v_t = time")
+    for i, name in enumerate(program.arguments[n : n + n_inputs]):
+        if name in used and name not in program.computed:
+            body.append(f"v_{name} = value[{i}]" if with_inputs else f"v_{name} = 0.0")
+    body += [f"v_{name} = stage[{i}]" for i, name in enumerate(program.arguments[:n])
+             if name in used]  # fmt: skip
+    body += [f"v_{name} = {code(value)}" for name, value in program.varying]
+    body += [f"stages[j, {i}] = {code(value)}" for i, value in enumerate(program.outputs)]
+    lines += ["            " + line for line in body]
+    lines += ["            if j < 3:",
+              "                step = dt if j == 2 else 0.5 * dt",
+              f"                for i in range({n}):",
+              "                    stage[i] = s[i] + step * stages[j, i]"]  # fmt: skip
+    lines += [f"        for i in range({n}):",
+              "            s[i] = s[i] + (dt / 6.0) * (stages[0, i] + 2.0 * (stages[1, i]"
+              " + stages[2, i]) + stages[3, i])"]  # fmt: skip
     lines += ["        if (k + 1) % every == 0:", "            history[:, (k + 1) // every, 0] = s"]
     return "\n".join(lines) + "\n", program.names
 
@@ -819,7 +820,11 @@ def _cache_directory() -> Path | None:
     return directory if os.access(directory, os.W_OK) else None
 
 
-def _cached_loop(source: str, names: dict, constants: dict):
+_BLOCK_FUNCTIONS = {"setup_block": "", "rhs_block": "", "stage": "", "fly_block": "",
+                    "run": "parallel=True, "}  # fmt: skip
+
+
+def _cached_loop(source: str, names: dict, constants: dict, functions=_BLOCK_FUNCTIONS):
     """The loop of ``source`` (no inputs function) from a module file named by its hash,
     compiled with ``cache=True``: a new process -- a dask worker -- loads the machine code
     instead of compiling again. None when the names cannot be imported by a module."""
@@ -832,14 +837,13 @@ def _cached_loop(source: str, names: dict, constants: dict):
         else:
             return None
     decorated = "\n" + source
-    for name in ("setup_block", "rhs_block", "stage", "fly_block", "run"):
-        options = "parallel=True, " if name == "run" else ""
+    for name, options in functions.items():
         decorated = decorated.replace(
             f"\ndef {name}(",
             f"\n@numba.njit({options}error_model='numpy', cache=True)\ndef {name}(",
         )
     header = [
-        '"""Generated by mecvoo._fast (the batched RK4 loop of one model); safe to delete."""',
+        '"""Generated by mecvoo._fast (an RK4 loop of one model); safe to delete."""',
         "import numba",
         "import numpy as np",
         "from numba import prange",
