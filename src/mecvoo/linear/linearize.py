@@ -11,6 +11,8 @@ symbolic Jacobians, in the aircraft's data as symbols, are ``trim.model.jacobian
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
+
 import numpy as np
 
 from mecvoo._backend import Instance, accepts
@@ -50,10 +52,36 @@ def linearize(trim: TrimResult) -> LinearModel:
     )  # fmt: skip
     return LinearModel(
         A, B, states=model.state_names, inputs=CONTROLS, axes="body", reference=reference,
-        derivatives=aerodynamic_derivatives(trim),
+        derivatives=_TrimDerivatives(trim),
         description=f"{model.aircraft.name}, linearised at V = {float(trim.V):.6g} m/s, "
         f"h = {float(trim.h):.6g} m ({trim.fixed}; exact Jacobian of the 6-DOF model)",
     )  # fmt: skip
+
+
+class _TrimDerivatives(Mapping):
+    """The :func:`aerodynamic_derivatives` of a trim point, computed when first read (the
+    modes of a linearisation do not need them, its approximations do)."""
+
+    def __init__(self, trim: TrimResult):
+        self._trim = trim
+        self._values: dict | None = None
+
+    def _derivatives(self) -> dict:
+        if self._values is None:
+            self._values = aerodynamic_derivatives(self._trim)
+        return self._values
+
+    def __getitem__(self, name: str) -> float:
+        return self._derivatives()[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._derivatives())
+
+    def __len__(self) -> int:
+        return len(self._derivatives())
+
+    def __repr__(self) -> str:
+        return repr(self._derivatives())
 
 
 def _derivative_function(model):

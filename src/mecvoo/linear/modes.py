@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 from operator import itemgetter
 from typing import Any
 
@@ -82,31 +83,36 @@ def _probe_matrix(model) -> tuple[np.ndarray, np.ndarray]:
     unknown = [s for s in model.states if s not in _states.VARIABLES]
     if unknown:
         raise ValueError(f"cannot label modes of states {unknown} (unknown variables)")
-    old = _states.state_rows(model.states, model.axes, reference)
     tables = _states._tables(reference)
-    rows = np.concatenate([tables["body"][0][_PROBE_BODY_ROWS],
-                           tables["stability"][0][_PROBE_STABILITY_ROWS]])  # fmt: skip
-    used = old.any(axis=0)
-    if used.sum() == len(model.states):  # every named form: a square change of variables
-        square = old[:, used]
-        # the body states themselves, in some order, are a permutation: its inverse is its
-        # transpose
-        permutation = (square == 1).sum() == (square != 0).sum() == len(square)
-        probes = rows[:, used] @ (square.T if permutation else np.linalg.inv(square))
-        available = ~rows[:, ~used].any(axis=1)
+    rows = np.concatenate((tables["body"][0], tables["stability"][0]))[_PROBE_TABLE_ROWS]
+    selection = _body_columns(model.states, model.axes)
+    if selection is not None:  # the body states themselves, in some order
+        columns, unused = selection
+        probes = rows[:, columns]
+        available = ~rows[:, unused].any(axis=1) if unused else _ALL_PROBES
     else:
-        solution, *_ = np.linalg.lstsq(old.T, rows.T, rcond=None)
-        probes = solution.T
-        error = np.abs(probes @ old - rows).max(axis=1)
-        available = error <= 1e-9 * np.maximum(np.abs(rows).max(axis=1), 1e-300)
-    V = float(reference.V)
-    probes *= np.where(_SPEED_ROWS, 1 / V, np.where(_LENGTH_ROWS, float(reference.g) / V**2,
-                                                    1.0))[:, None]  # fmt: skip
+        old = _states.state_rows(model.states, model.axes, reference)
+        used = old.any(axis=0)
+        if used.sum() == len(model.states):  # every named form: a square change of variables
+            probes = rows[:, used] @ np.linalg.inv(old[:, used])
+            available = ~rows[:, ~used].any(axis=1)
+        else:
+            solution, *_ = np.linalg.lstsq(old.T, rows.T, rcond=None)
+            probes = solution.T
+            error = np.abs(probes @ old - rows).max(axis=1)
+            available = error <= 1e-9 * np.maximum(np.abs(rows).max(axis=1), 1e-300)
     # one row per measure; a rate stands for a missing attitude (flagged: divide by |lambda|)
-    direct = available[_MEASURE_DIRECT]
-    over_lambda = ~direct & _MEASURE_HAS_RATE & available[_MEASURE_RATE]
-    measure_rows = probes[np.where(over_lambda, _MEASURE_RATE, _MEASURE_DIRECT)]
-    measure_rows[~direct & ~over_lambda] = 0.0  # neither the quantity nor its rate
+    if available is _ALL_PROBES:
+        over_lambda = _NO_RATES
+        measure_rows = probes[_MEASURE_DIRECT]
+    else:
+        direct = available[_MEASURE_DIRECT]
+        over_lambda = ~direct & _MEASURE_HAS_RATE & available[_MEASURE_RATE]
+        measure_rows = probes[np.where(over_lambda, _MEASURE_RATE, _MEASURE_DIRECT)]
+        measure_rows[~direct & ~over_lambda] = 0.0  # neither the quantity nor its rate
+    V = float(reference.V)  # speed as dV/V, lengths as g x / V^2 (none of them is a rate)
+    scales = {"speed": 1 / V, **dict.fromkeys(_LENGTHS, float(reference.g) / (V * V))}
+    measure_rows *= np.array([scales.get(m, 1.0) for m in _MEASURES])[:, None]
     return measure_rows, over_lambda
 
 
@@ -114,13 +120,32 @@ _PROBE_ORDER = sorted(range(len(_PROBES)), key=lambda i: _PROBES[i][2] != "body"
 _PROBE_BODY = [_PROBES[i][1] for i in _PROBE_ORDER if _PROBES[i][2] == "body"]
 _PROBE_STABILITY = [_PROBES[i][1] for i in _PROBE_ORDER if _PROBES[i][2] == "stability"]
 _ROW_OF = {_PROBES[i][0]: k for k, i in enumerate(_PROBE_ORDER)}  # probe name -> row
-_SPEED_ROWS = np.array([_PROBES[i][0] == "speed" for i in _PROBE_ORDER])
-_LENGTH_ROWS = np.array([_PROBES[i][0] in {"altitude", "x", "y"} for i in _PROBE_ORDER])
+_LENGTHS = ("altitude", "x", "y")
+_ALL_PROBES = np.ones(len(_PROBES), dtype=bool)
+_NO_RATES = np.zeros(len(_MEASURES), dtype=bool)
+_ALL_PROBES.flags.writeable = _NO_RATES.flags.writeable = False
 _MEASURE_DIRECT = np.array([_ROW_OF[name] for name in _MEASURES])
 _MEASURE_HAS_RATE = np.array([name in _ATTITUDE_FROM_RATE for name in _MEASURES])
 _MEASURE_RATE = np.array([_ROW_OF[_ATTITUDE_FROM_RATE.get(name, name)] for name in _MEASURES])
-_PROBE_BODY_ROWS = np.array([_states._ROW_INDEX[name] for name in _PROBE_BODY])
-_PROBE_STABILITY_ROWS = np.array([_states._ROW_INDEX[name] for name in _PROBE_STABILITY])
+#: rows of the body table, then of the stability table below it, in probe order
+_PROBE_TABLE_ROWS = np.array([_states._ROW_INDEX[name] for name in _PROBE_BODY]
+                             + [len(_states._ROW_NAMES) + _states._ROW_INDEX[name]
+                                for name in _PROBE_STABILITY])  # fmt: skip
+
+
+@lru_cache(maxsize=64)
+def _body_columns(states: tuple[str, ...], axes: str) -> tuple[tuple[int, ...], list[int]] | None:
+    """The body-state column of each state and the unused columns when the states are
+    body-axis rigid-body states (their rows are unit rows whatever the reference), else
+    None."""
+    if axes != "body" or not all(name in _BODY_COLUMN for name in states):
+        return None
+    columns = tuple(_BODY_COLUMN[name] for name in states)
+    return columns, [j for j in range(12) if j not in columns]
+
+
+_BODY_COLUMN = {name: _states._ROW_INDEX[name] for name in (*_states.BODY_STATES, "x_n", "y_n",
+                                                            "z_n")}  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -266,42 +291,84 @@ class Modes(Mapping):
         return rf"$\begin{{array}}{{lrrrrr}}{body}\end{{array}}$"
 
 
-def _normalise(vector: np.ndarray, states: tuple[str, ...], group: str) -> np.ndarray:
+def _normalised(block: np.ndarray, eigenvalues: list[complex], groups: list[str],
+                states: tuple[str, ...]) -> np.ndarray:  # fmt: skip
+    """The columns of ``block`` (one eigenvector per mode; the real part for a real
+    eigenvalue) scaled so that ``theta`` (longitudinal) or ``phi`` (lateral) is 1, else
+    ``q``/``p``, else ``alpha``/``beta``, else the largest component; as rows."""
+    block = np.where([e.imag == 0 for e in eigenvalues], block.real, block)
+    divisors = []
+    for column, sizes, group in zip(block.T.tolist(), np.abs(block).T.tolist(), groups,
+                                    strict=True):  # fmt: skip
+        largest = max(sizes)
+        divisor = column[sizes.index(largest)]
+        for k in _normalising(states, group):
+            if sizes[k] > 1e-6 * largest:
+                divisor = column[k]
+                break
+        divisors.append(divisor)
+    return (block / np.array(divisors)).T.copy()
+
+
+@lru_cache(maxsize=64)
+def _normalising(states: tuple[str, ...], group: str) -> tuple[int, ...]:
+    """The indices of the normalising states of a group present in ``states``, in order of
+    preference."""
     choices = ("theta", "q", "alpha") if group == "longitudinal" else ("phi", "p", "beta")
-    components = vector.tolist()
-    sizes = list(map(abs, components))
-    scale = max(sizes)
-    for name in choices:
-        if name in states:
-            value = components[states.index(name)]
-            if abs(value) > 1e-6 * scale:
-                return vector / value
-    return vector / components[sizes.index(scale)]
+    return tuple(states.index(name) for name in choices if name in states)
+
+
+def _eig(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``numpy.linalg.eig`` of a finite real matrix through LAPACK's ``dgeev`` directly
+    (scipy's wrapper costs a third of numpy's on a 10 x 10 matrix): the same eigenvalues and
+    unit eigenvectors, complex pairs as conjugate columns (positive imaginary part first).
+
+    ``dgeev`` returns a pair ``a +- ib`` as the real columns ``a, b``; the complex
+    eigenvectors are ``vr T``, with ``T`` the identity but for ``(1, i; 1, -i)`` on each pair.
+    """
+    global _dgeev
+    if _dgeev is None:
+        from scipy.linalg.lapack import dgeev as _dgeev
+    n = len(matrix)
+    if n == 0:
+        return np.zeros(0, dtype=complex), np.zeros((0, 0), dtype=complex)
+    wr, wi, _, vr, info = _dgeev(matrix, compute_vl=0)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"the eigenvalues did not converge (LAPACK dgeev info {info})")
+    values = wr.astype(complex)
+    values.imag = wi
+    combine = np.zeros((n, n), dtype=complex)
+    combine.ravel()[:: n + 1] = 1.0
+    for j, imaginary in enumerate(wi.tolist()):
+        if imaginary > 0:
+            combine[j + 1, j], combine[j, j + 1], combine[j + 1, j + 1] = 1j, 1.0, -1j
+    return values, vr @ combine
+
+
+_dgeev = None
 
 
 def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eigenvalues and eigenvectors, with pure integrators (states nothing depends on: heading,
-    position, height without a density gradient) split off exactly: each is ``lambda = 0``
-    with its own unit vector, and the other eigenvectors are completed by
-    ``x_integrator = A21 x / lambda``."""
+    """Eigenvalues and eigenvectors (not of unit length), with pure integrators (states
+    nothing depends on: heading, position, height without a density gradient) split off
+    exactly: each is ``lambda = 0`` with its own unit vector, and the other eigenvectors are
+    completed by ``x_integrator = A21 x / lambda``."""
     used = A.any(axis=0)
-    if used.all():
-        return np.linalg.eig(A)
-    others, integrators = np.flatnonzero(used), np.flatnonzero(~used)
-    n, k = A.shape[0], len(others)
+    integrators = (~used).nonzero()[0]
+    if not len(integrators):
+        return _eig(A)
+    others = used.nonzero()[0]
+    n, k = len(A), len(others)
+    inner_values, inner_vectors = _eig(A[others[:, None], others])
     values = np.zeros(n, dtype=complex)
-    vectors = np.zeros((n, n), dtype=complex)
-    if k:
-        inner_values, inner_vectors = np.linalg.eig(A[others][:, others])
-        values[:k] = inner_values
-        vectors[others, :k] = inner_vectors
-        zero = inner_values == 0
-        tail = (A[integrators][:, others] @ inner_vectors) / np.where(zero, 1.0, inner_values)
-        tail[:, zero] = 0.0
-        vectors[integrators, :k] = tail
-        block = vectors[:, :k]
-        block /= np.sqrt((block.real**2 + block.imag**2).sum(axis=0))
-    vectors[integrators, k + np.arange(n - k)] = 1.0
+    values[:k] = inner_values
+    ordered = np.zeros((n, n), dtype=complex)  # rows: the other states, then the integrators
+    ordered[:k, :k] = inner_vectors
+    np.divide(A[integrators[:, None], others] @ inner_vectors, inner_values, out=ordered[k:, :k],
+              where=inner_values != 0)  # fmt: skip
+    ordered.ravel()[k * (n + 1) :: n + 1] = 1.0  # the integrators' unit vectors
+    vectors = np.empty_like(ordered)
+    vectors[np.concatenate((others, integrators))] = ordered
     return values, vectors
 
 
@@ -329,7 +396,7 @@ def modes(model: Any) -> Modes:
     measure_matrix, over_lambda = model._probe
     values, vectors = _eigen(A)
     listed = values.tolist()
-    scale = max(max(abs(v) for v in listed), 1e-12) if listed else 1.0
+    scale = max(max(map(abs, listed)), 1e-12) if listed else 1.0
     chosen, eigenvalues = [], []
     for k, value in enumerate(listed):  # one entry per complex pair, reals made real
         if value.imag > 1e-10 * scale:
@@ -340,26 +407,24 @@ def modes(model: Any) -> Modes:
             eigenvalues.append(complex(value.real, 0.0))
     unit_vectors = vectors[:, chosen]
     amplitudes = np.abs(measure_matrix @ unit_vectors).tolist()
-    for i, flag in enumerate(over_lambda.tolist()):
-        if flag:  # a rate standing for a missing attitude: divide by |lambda|
-            amplitudes[i] = [a / abs(e) if e != 0 else (math.inf if a else 0.0)
-                             for a, e in zip(amplitudes[i], eigenvalues, strict=True)]  # fmt: skip
+    for i in over_lambda.nonzero()[0].tolist():  # a rate standing for a missing attitude
+        amplitudes[i] = [a / abs(e) if e != 0 else (math.inf if a else 0.0)
+                         for a, e in zip(amplitudes[i], eigenvalues, strict=True)]  # fmt: skip
     columns = [list(column) for column in zip(*amplitudes, strict=True)]
     labelled = _label([e.imag > 0 for e in eigenvalues], columns)
     by_name: dict[str, list[int]] = {}
     for j, (name, _) in labelled.items():
         by_name.setdefault(name, []).append(j)
-    found = []
-    for name, members in by_name.items():
+    for members in by_name.values():
         members.sort(key=lambda j: -eigenvalues[j].real)
-        group = labelled[members[0]][1]
-        vector = unit_vectors[:, members[0]]
-        if eigenvalues[members[0]].imag == 0:
-            vector = vector.real.astype(complex)
-        vector = _normalise(vector, model.states, group)
-        found.append(Mode(name, tuple(eigenvalues[j] for j in members), vector, model.states,
-                          group))  # fmt: skip
-    found.sort(key=lambda mode: -max(abs(e) for e in mode.eigenvalues))
+    heads = [members[0] for members in by_name.values()]
+    groups = [labelled[j][1] for j in heads]
+    vectors = _normalised(unit_vectors[:, heads], [eigenvalues[j] for j in heads], groups,
+                          model.states)  # fmt: skip
+    found = [Mode(name, tuple(eigenvalues[j] for j in members), vector, model.states, group)
+             for (name, members), vector, group in zip(by_name.items(), vectors, groups,
+                                                       strict=True)]  # fmt: skip
+    found.sort(key=lambda mode: -max(map(abs, mode.eigenvalues)))
     return Modes(found)
 
 

@@ -26,6 +26,7 @@ Symbolic references (sympy) give sympy matrices.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -103,24 +104,24 @@ class Reference:
     def __post_init__(self):
         if self.theta0 is None:
             object.__setattr__(self, "theta0", self.alpha0)
+        symbolic = False
         for name in ("V", "alpha0", "theta0", "beta0", "phi0", "g"):
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float, sp.Basic)):
+            if type(value) is not float:
                 if isinstance(value, np.floating):
-                    object.__setattr__(self, name, float(value))
+                    value = float(value)
+                    object.__setattr__(self, name, value)
+                elif isinstance(value, sp.Basic):
+                    symbolic = True
                     continue
-                raise TypeError(
-                    f"Reference.{name} must be a number or a sympy expression, got {value!r}"
-                )
-            if isinstance(value, (int, float)) and not isinstance(value, bool):
-                if not np.isfinite(value):
-                    raise ValueError(f"Reference.{name} must be finite, got {value!r}")
+                elif isinstance(value, bool) or not isinstance(value, (int, float)):
+                    raise TypeError(
+                        f"Reference.{name} must be a number or a sympy expression, got {value!r}"
+                    )
+            if isinstance(value, float) and not math.isfinite(value):  # ints are finite
+                raise ValueError(f"Reference.{name} must be finite, got {value!r}")
         if isinstance(self.V, (int, float)) and self.V <= 0:
             raise ValueError(f"Reference.V must be positive (the airspeed), got {self.V!r}")
-        symbolic = any(
-            isinstance(getattr(self, n), sp.Basic)
-            for n in ("V", "alpha0", "theta0", "beta0", "phi0", "g")
-        )
         object.__setattr__(self, "_symbolic", symbolic)  # not a field: equality keeps to them
 
     @property
@@ -195,8 +196,11 @@ def _euler_matrix_inverse(ns, phi, theta):
 
 def _matmul(a, b):
     """The product of two 3 x 3 matrices given as nested lists (floats or sympy)."""
-    columns = list(zip(*b, strict=True))
-    return [[row[0] * col[0] + row[1] * col[1] + row[2] * col[2] for col in columns] for row in a]
+    (b00, b01, b02), (b10, b11, b12), (b20, b21, b22) = b
+    return [
+        [x * b00 + y * b10 + z * b20, x * b01 + y * b11 + z * b21, x * b02 + y * b12 + z * b22]
+        for x, y, z in a
+    ]
 
 
 def _body_rows(reference: Reference, ns) -> dict[str, list]:
@@ -293,43 +297,50 @@ for _alias, _name in _ALIASES.items():
 
 def _numeric_tables(reference: Reference) -> dict[str, tuple]:
     """The same rows as :func:`_body_rows` and :func:`_stability_rows`, in plain floats (a
-    new linearisation pays for this once; numpy's per-call cost dominates such small work)."""
-    import math
-
+    new linearisation pays for this once; numpy's per-call cost dominates such small work,
+    so the entries that depend on the reference are written one by one into a copy of the
+    constant part of the table)."""
     V, alpha, theta = float(reference.V), float(reference.alpha0), float(reference.theta0)
     beta, phi = float(reference.beta0), float(reference.phi0)
     ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
     u0, v0, w0 = V * ca * cb, V * sb, V * sa * cb
-    rows = [[1.0 if j == k else 0.0 for j in range(12)] for k in range(12)]
-    rows += [[0.0] * 12 for _ in range(5)]
-    h, speed, attack, slip, path = rows[12:]
-    h[11] = -1.0
-    speed[0], speed[1], speed[2] = u0 / V, v0 / V, w0 / V
-    attack[0], attack[2] = -w0 / (u0 * u0 + w0 * w0), u0 / (u0 * u0 + w0 * w0)
-    slip[0], slip[1], slip[2] = (-v0 * u0 / (V**3 * cb), (1 - v0 * v0 / (V * V)) / (V * cb),
-                                 -v0 * w0 / (V**3 * cb))  # fmt: skip
+    body = _CONSTANT_ROWS.copy()
+    b = body.ravel()  # a view: b[12 * row + column]
+    b[13 * 12], b[13 * 12 + 1], b[13 * 12 + 2] = u0 / V, v0 / V, w0 / V  # V
+    b[14 * 12], b[14 * 12 + 2] = -w0 / (u0 * u0 + w0 * w0), u0 / (u0 * u0 + w0 * w0)  # alpha
+    b[15 * 12], b[15 * 12 + 1], b[15 * 12 + 2] = (
+        -v0 * u0 / (V**3 * cb),
+        (1 - v0 * v0 / (V * V)) / (V * cb),
+        -v0 * w0 / (V**3 * cb),
+    )  # beta; fmt: skip
     st, ct, sf, cf = math.sin(theta), math.cos(theta), math.sin(phi), math.cos(phi)
     climb = u0 * st - v0 * sf * ct - w0 * cf * ct
     cg = math.cos(math.asin(climb / V))
-    for k, d in enumerate((st, -sf * ct, -cf * ct)):
-        path[k] = (d / V - climb * speed[k] / V**2) / cg
-    path[7] = (u0 * ct + v0 * sf * st + w0 * cf * st) / V / cg
-    path[6] = (-v0 * cf * ct + w0 * sf * ct) / V / cg
-    stability = [list(row) for row in rows]
-    for k in (0, 2, 3, 5, 6, 7, 8):
-        stability[k] = [0.0] * 12
-    stability[0][0], stability[0][2] = ca, sa
-    stability[2][0], stability[2][2] = -sa, ca
-    stability[3][3], stability[3][5] = ca, sa
-    stability[5][3], stability[5][5] = -sa, ca
+    path = 16 * 12  # gamma
+    for k, (d, speed) in enumerate(((st, u0), (-sf * ct, v0), (-cf * ct, w0))):
+        b[path + k] = (d / V - climb * (speed / V) / V**2) / cg
+    b[path + 7] = (u0 * ct + v0 * sf * st + w0 * cf * st) / V / cg
+    b[path + 6] = (-v0 * cf * ct + w0 * sf * ct) / V / cg
+    stability = body.copy()
+    s = stability.ravel()
+    for row, column, value in ((0, 0, ca), (0, 2, sa), (2, 0, -sa), (2, 2, ca),
+                               (3, 3, ca), (3, 5, sa), (5, 3, -sa), (5, 5, ca)):  # fmt: skip
+        s[12 * row + column] = value
     phi_s, theta_s = (float(x) for x in reference.stability_attitude())
     rotation = [[ca, 0, sa], [0, 1, 0], [-sa, 0, ca]]
     euler = _matmul(_euler_matrix_inverse(math, phi_s, theta_s),
                     _matmul(rotation, _euler_matrix(math, phi, theta)))  # fmt: skip
     for i in range(3):
         for j in range(3):
-            stability[6 + i][6 + j] = euler[i][j]
-    return {"body": (np.array(rows), _ROW_INDEX), "stability": (np.array(stability), _ROW_INDEX)}
+            s[12 * (6 + i) + 6 + j] = euler[i][j]
+    return {"body": (body, _ROW_INDEX), "stability": (stability, _ROW_INDEX)}
+
+
+#: The rows of :data:`_ROW_NAMES` that do not depend on the reference: the 12 body states and
+#: ``h = -z``; ``V alpha beta gamma`` are zero until :func:`_numeric_tables` fills them.
+_CONSTANT_ROWS = np.zeros((len(_ROW_NAMES), 12))
+_CONSTANT_ROWS[:12] = np.eye(12)
+_CONSTANT_ROWS[12, 11] = -1.0
 
 
 def state_rows(names: Sequence[str], axes: str, reference: Reference | None):
