@@ -42,7 +42,7 @@ def linearize(trim: TrimResult) -> LinearModel:
         reference condition and its :func:`aerodynamic_derivatives` (so that
         :func:`mecvoo.linear.approximations` applies).
     """
-    if np.ndim(trim.V):
+    if type(trim.V) is not float and np.ndim(trim.V):
         raise ValueError("trim must be one trim point, not a batch: linearize each point")
     model = trim.model
     A, B = model.compiled_jacobian()(trim.state, trim.controls, trim.parameters)

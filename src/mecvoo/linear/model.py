@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
+from itertools import repeat
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -55,16 +56,19 @@ def _as_matrix(value: Any, name: str, shape: tuple[int, int]):
         return array.reshape(shape)
     if array.shape != shape:
         raise ValueError(f"{name} must have shape {shape}, got {array.shape}")
-    if not np.all(np.isfinite(array)):
+    if not np.isfinite(array).all():
         raise ValueError(f"{name} must be finite, got {array!r}")
     return array
 
 
 def _names(values: Sequence[str], kind: str) -> tuple[str, ...]:
-    if isinstance(values, str) or not isinstance(values, Sequence):
+    if type(values) is tuple:
+        names = values
+    elif isinstance(values, str) or not isinstance(values, Sequence):
         raise TypeError(f"{kind} must be a sequence of names, got {values!r}")
-    names = tuple(values)
-    if not all(isinstance(name, str) for name in names):
+    else:
+        names = tuple(values)
+    if not all(map(isinstance, names, repeat(str))):
         raise TypeError(f"{kind} must be strings, got {names!r}")
     if len(set(names)) != len(names):
         raise ValueError(f"{kind} must be unique, got {names!r}")
@@ -124,15 +128,16 @@ class LinearModel:
         set_(self, "outputs", outputs)
         k = len(outputs)
         symbolic = _is_symbolic(self.A, self.B)
-        if self.C is None:
+        if self.C is None:  # the defaults need no checking
             if k != n:
                 raise ValueError("C must be given when the outputs are not the states")
-            C = sp.eye(n) if symbolic else np.eye(n)
+            set_(self, "C", sp.eye(n) if symbolic else np.eye(n))
         else:
-            C = self.C
-        D = (sp.zeros(k, m) if symbolic else np.zeros((k, m))) if self.D is None else self.D
-        set_(self, "C", _as_matrix(C, "C", (k, n)))
-        set_(self, "D", _as_matrix(D, "D", (k, m)))
+            set_(self, "C", _as_matrix(self.C, "C", (k, n)))
+        if self.D is None:
+            set_(self, "D", sp.zeros(k, m) if symbolic else np.zeros((k, m)))
+        else:
+            set_(self, "D", _as_matrix(self.D, "D", (k, m)))
         _states.check_axes(self.axes)
         if self.reference is not None and not isinstance(self.reference, Reference):
             raise TypeError(f"reference must be a Reference, got {type(self.reference).__name__}")

@@ -406,11 +406,11 @@ def modes(model: Any) -> Modes:
             chosen.append(k)
             eigenvalues.append(complex(value.real, 0.0))
     unit_vectors = vectors[:, chosen]
-    amplitudes = np.abs(measure_matrix @ unit_vectors).tolist()
-    for i in over_lambda.nonzero()[0].tolist():  # a rate standing for a missing attitude
-        amplitudes[i] = [a / abs(e) if e != 0 else (math.inf if a else 0.0)
-                         for a, e in zip(amplitudes[i], eigenvalues, strict=True)]  # fmt: skip
-    columns = [list(column) for column in zip(*amplitudes, strict=True)]
+    columns = np.abs(measure_matrix @ unit_vectors).T.tolist()  # the measures of each mode
+    if over_lambda is not _NO_RATES:
+        for i in over_lambda.nonzero()[0].tolist():  # a rate standing for a missing attitude
+            for column, e in zip(columns, eigenvalues, strict=True):
+                column[i] = column[i] / abs(e) if e != 0 else (math.inf if column[i] else 0.0)
     labelled = _label([e.imag > 0 for e in eigenvalues], columns)
     by_name: dict[str, list[int]] = {}
     for j, (name, _) in labelled.items():
@@ -456,13 +456,8 @@ def _label(oscillatory: list[bool], columns: list[list[float]]) -> dict[int, tup
     heights = {}  # whether the height moves in the mode
     lon_osc, lon_real, lat_osc, lat_real = [], [], [], []
     for j, m in enumerate(columns):
-        largest = max(m)
+        second, largest = sorted(m)[-2:]
         dominant = m.index(largest)
-        second = max(m[:dominant] + m[dominant + 1 :])
-        shares["speed"][j] = _share(m[speed], m[alpha])
-        shares["beta"][j] = _share(m[beta], m[roll])
-        shares["yaw"][j] = _share(m[yaw], m[roll])
-        heights[j] = m[altitude] > _PURE * largest
         if largest == 0:
             out[j] = (f"mode_{j}", "longitudinal")
         elif dominant in _PURE_MODES and second <= _PURE * largest:
@@ -471,8 +466,12 @@ def _label(oscillatory: list[bool], columns: list[list[float]]) -> dict[int, tup
             if not oscillatory[j] and m[altitude] >= 3 * max(m[speed], m[alpha], m[pitch]):
                 out[j] = ("altitude", "longitudinal")
             else:
+                shares["speed"][j] = _share(m[speed], m[alpha])
+                heights[j] = m[altitude] > _PURE * largest
                 (lon_osc if oscillatory[j] else lon_real).append(j)
         else:
+            shares["beta"][j] = _share(m[beta], m[roll])
+            shares["yaw"][j] = _share(m[yaw], m[roll])
             (lat_osc if oscillatory[j] else lat_real).append(j)
     _label_longitudinal(lon_osc, lon_real, shares["speed"], heights, out)
     _label_lateral(lat_osc, lat_real, shares["beta"], shares["yaw"], out)
