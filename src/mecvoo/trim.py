@@ -48,7 +48,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from mecvoo._backend import Choice, Instance, Integer, Optional, Real, accepts
+from mecvoo._backend import MATH, Choice, Instance, Integer, Optional, Real, accepts, namespace
 from mecvoo._codegen import cached_function
 from mecvoo.aircraft import Aircraft
 from mecvoo.atmosphere import isa
@@ -367,7 +367,7 @@ def trim(
     data = model.aircraft
     if h is None:
         h = data.condition.h if data.condition.h is not None else 0.0
-    if load_factor is not None and np.any(np.asarray(turn_rate) != 0):
+    if load_factor is not None and _any(np.asarray(turn_rate) != 0):
         raise ValueError("load_factor (a wings-level pull-up) cannot be combined with turn_rate")
     fixed_name, fixed_value = next(iter(fixed.items())) if fixed else ("beta", 0.0)
     if fixed_name == "bank":
@@ -379,11 +379,11 @@ def trim(
         g_pull = g_value if g_value is not None else _model_gravity(model, h)
         pitch_rate = g_pull * (load_factor - np.cos(gamma)) / V
     symmetric = (
-        fixed_name == "beta" and fixed_value == 0 and np.all(np.asarray(turn_rate) == 0)
+        fixed_name == "beta" and fixed_value == 0 and not _any(np.asarray(turn_rate) != 0)
         and engine_out is None and _symmetric_engines(data)
     )  # fmt: skip
     conditions = (V, h, gamma, turn_rate, pitch_rate)
-    batch = np.broadcast_shapes(*(np.shape(c) for c in conditions))
+    batch = _batch_shape(*conditions)
     if method == "simplified":
         result = _simplified(model, conditions, parameters, fixed_name, fixed_value, load_factor)
     elif batch:
@@ -393,6 +393,18 @@ def trim(
     if method == "full":
         _check_limits(result)
     return result
+
+
+def _batch_shape(*values) -> tuple[int, ...]:
+    """The broadcast shape of the conditions; () at once for Python floats (one trim)."""
+    if all(type(value) is float for value in values):
+        return ()
+    return np.broadcast_shapes(*(np.shape(value) for value in values))
+
+
+def _any(condition) -> bool:
+    """``numpy.any`` without its dispatch for the one boolean of a single trim."""
+    return bool(condition.any()) if isinstance(condition, np.ndarray) else bool(condition)
 
 
 def _model_gravity(model: AircraftModel, h):
@@ -411,7 +423,7 @@ def _parameters(model: AircraftModel, V, h, rho, g, engine_out) -> np.ndarray:
     """The model's parameters at the trim: thrust law referred to (V, rho), an engine out."""
     names = model.parameter_names
     values = model.default_parameters.copy()
-    batch = np.broadcast_shapes(np.shape(V), np.shape(h))
+    batch = _batch_shape(V, h)
     if batch:
         values = np.broadcast_to(
             values.reshape(-1, *([1] * len(batch))), (len(values), *batch)
@@ -450,28 +462,36 @@ def _troposphere_density(h):
 def _initial_guess(model: AircraftModel, conditions, parameters, unknowns) -> np.ndarray:
     """Small-angle longitudinal estimate: lift equals weight, pitching moment zero."""
     V, _, gamma, turn_rate, _ = conditions
+    ns = namespace(V, gamma, turn_rate)
+    if ns is MATH:
+        parameters = parameters.tolist()
     values = dict(zip(model.parameter_names, parameters, strict=True))
     rho = values["rho_e"]
     g = values.get("g", 9.80665)
     Q = 0.5 * rho * V**2
     weight = values["m"] * g
-    n = np.sqrt(1 + (V * turn_rate / g) ** 2)
-    CL = n * weight * np.cos(gamma) / (Q * values["S"])
-    lift_slope = np.where(values["CL_alpha"] > 0, values["CL_alpha"], 5.0)
-    alpha = np.clip((CL - values["CL0"]) / lift_slope, -0.3, 0.3)
+    n = ns.sqrt(1 + (V * turn_rate / g) ** 2)
+    CL = n * weight * ns.cos(gamma) / (Q * values["S"])
+    lift_slope = ns.where(values["CL_alpha"] > 0, values["CL_alpha"], 5.0)
+    alpha = _clip(ns, (CL - values["CL0"]) / lift_slope, 0.3)
     Cm_de = values["Cm_de"]
-    moment = -(values["Cm0"] + values["Cm_alpha"] * alpha) / np.where(Cm_de != 0, Cm_de, 1.0)
-    delta_e = np.where(Cm_de != 0, np.clip(moment, -0.5, 0.5), 0.0)
+    moment = -(values["Cm0"] + values["Cm_alpha"] * alpha) / ns.where(Cm_de != 0, Cm_de, 1.0)
+    delta_e = ns.where(Cm_de != 0, _clip(ns, moment, 0.5), 0.0)
     CD = values["CD0"] + values["k"] * CL**2 + values["CD_alpha"] * alpha
-    thrust = Q * values["S"] * CD + weight * np.sin(gamma)
-    bank = np.arctan(V * turn_rate / g)
+    thrust = Q * values["S"] * CD + weight * ns.sin(gamma)
+    bank = ns.atan(V * turn_rate / g)
     guess = {"alpha": alpha, "beta": 0.0, "phi": bank, "theta": alpha + gamma,
              "delta_e": delta_e, "delta_a": 0.0, "delta_r": 0.0, "thrust": thrust}  # fmt: skip
-    if not np.ndim(V):
+    if ns is MATH:
         return np.array([float(guess[name]) for name in unknowns])
     return np.array(
         [np.broadcast_to(guess[name], np.shape(V)) * 1.0 for name in unknowns], dtype=float
     )
+
+
+def _clip(ns, value, limit: float):
+    """``value`` clipped to ``[-limit, limit]`` (NaN stays NaN)."""
+    return ns.where(value < -limit, -limit, ns.where(value > limit, limit, value))
 
 
 def _newton(model, conditions, parameters, symmetric, fixed_name, fixed_value) -> TrimResult:
@@ -483,9 +503,9 @@ def _newton(model, conditions, parameters, symmetric, fixed_name, fixed_value) -
         z[unknowns.index(fixed_name)] = fixed_value
     conditions = [float(c) for c in conditions]  # the compiled residual takes floats
     scales = _scales(problem.equations, conditions[0])
-    P = [float(p) for p in parameters]
+    P = parameters.tolist()
     step_scale = np.ones(len(free))
-    thrust_index = np.flatnonzero(np.array(unknowns)[free] == "thrust")
+    thrust_index = [i for i, k in enumerate(free.tolist()) if unknowns[k] == "thrust"]
 
     def evaluate(z):
         residual, jacobian = problem.scalar(*z, *conditions, *P)
@@ -497,10 +517,7 @@ def _newton(model, conditions, parameters, symmetric, fixed_name, fixed_value) -
     iterations = 0
     while iterations < MAX_ITERATIONS:
         iterations += 1
-        try:
-            step = np.linalg.solve(jacobian, -residual)
-        except np.linalg.LinAlgError:
-            step = np.linalg.lstsq(jacobian, -residual, rcond=None)[0]
+        step = _solve(jacobian, -residual)
         factor = 1.0
         for _ in range(30):
             trial = z.copy()
@@ -515,8 +532,9 @@ def _newton(model, conditions, parameters, symmetric, fixed_name, fixed_value) -
         z, residual, jacobian, norm = trial, trial_residual, trial_jacobian, trial_norm
         if norm < best[0]:
             best = (norm, z.copy(), residual * scales)
-        step_scale[thrust_index] = max(1.0, abs(z[free][thrust_index].max(initial=1.0)))
-        if norm < 1e-15 or np.max(np.abs(factor * step) / step_scale) < TOLERANCE:
+        if thrust_index:
+            step_scale[thrust_index] = max(1.0, abs(z[free][thrust_index].max()))
+        if norm < 1e-15 or (np.abs(factor * step) / step_scale).max() < TOLERANCE:
             break
     result = _result(model, problem, best[1], conditions, parameters, fixed_name, iterations,
                      residual=best[2])  # fmt: skip
@@ -531,8 +549,26 @@ def _newton(model, conditions, parameters, symmetric, fixed_name, fixed_value) -
     return result
 
 
+def _solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """``numpy.linalg.solve`` of one small system through LAPACK's ``dgesv`` directly (numpy's
+    wrapper costs more than the solution of an 8 x 8 system); least squares if singular."""
+    global _dgesv
+    if _dgesv is None:
+        from scipy.linalg.lapack import dgesv as _dgesv
+    _, _, solution, info = _dgesv(matrix, rhs)
+    if info != 0:  # singular (info > 0); a bad argument (info < 0) cannot happen here
+        return np.linalg.lstsq(matrix, rhs, rcond=None)[0]
+    return solution
+
+
+_dgesv = None
+
+
 def _scales(equations: tuple[str, ...], V) -> np.ndarray:
     """Residuals in comparable units: accelerations over g, rates as they are, climb over V."""
+    if type(V) is float:
+        return np.array([9.80665 if name in ("u_dot", "v_dot", "w_dot") else
+                         (V if name == "climb" else 1.0) for name in equations])  # fmt: skip
     V = np.asarray(V, dtype=float)
     ones = np.ones_like(V)
     rows = [
@@ -632,12 +668,20 @@ def _result(
         outputs = problem.scalar_outputs(*state, *controls, *P)
     CL, CD, rho, g, mach = outputs
     V = conditions[0]
-    load_factor = 0.5 * rho * np.asarray(V) ** 2 * named["S"] * CL / (named["m"] * g)
+    load_factor = (
+        0.5
+        * rho
+        * (V if type(V) is float else np.asarray(V)) ** 2
+        * named["S"]
+        * CL
+        / (named["m"] * g)
+    )
     shape = batch
 
     def out(value):
-        value = np.asarray(value, dtype=float)
-        return value.reshape(shape) if shape else float(value)
+        if not shape:
+            return float(value)
+        return np.asarray(value, dtype=float).reshape(shape)
 
     return TrimResult(
         V=out(V), h=out(conditions[1]), rho=out(rho), g=out(g), gamma=out(conditions[2]),
@@ -658,9 +702,10 @@ def _check_limits(result: TrimResult) -> None:
     problems = []
     for name in ("delta_e", "delta_a", "delta_r"):
         travel = getattr(data.limits, name)
-        value = np.asarray(getattr(result, name))
-        if travel is not None and np.any((value < travel[0]) | (value > travel[1])):
+        value = getattr(result, name)
+        if travel is not None and _any((value < travel[0]) | (value > travel[1])):
             low, high = np.degrees(travel)
+            value = np.asarray(value)
             worst = np.degrees(value.flat[np.argmax(np.abs(value))])
             problems.append(
                 (
@@ -669,7 +714,7 @@ def _check_limits(result: TrimResult) -> None:
                 )
             )
     alpha_max = data.limits.alpha_max
-    if alpha_max is not None and np.any(np.asarray(result.alpha) > alpha_max):
+    if alpha_max is not None and _any(np.asarray(result.alpha) > alpha_max):
         worst = np.degrees(np.max(result.alpha))
         problems.append(
             (
@@ -679,9 +724,9 @@ def _check_limits(result: TrimResult) -> None:
         )
     thrust = np.asarray(result.thrust)
     available = _thrust_available(result)
-    if np.any(thrust < 0):
+    if _any(thrust < 0):
         problems.append(("thrust limit", f"the trim needs a negative thrust, {thrust.min():.6g} N"))
-    elif available is not None and np.any(thrust > available):
+    elif available is not None and _any(thrust > available):
         worst = np.argmax(thrust - available)
         problems.append(
             (
