@@ -70,6 +70,9 @@ OBSERVER_DEG = (43.6045, 1.4442, 150.0)
 LIBRARIES = ("pyproj", "pymap3d")  # the table columns, in this order
 DEG_TRUE = "pymap3d deg=True"  # timed and checked, reported as a note
 NUMPY_PATH = "mecvoo numpy path"  # the same call without the compiled loops
+PYTHON_PATH = "mecvoo straight-line Python"  # a float call without its compiled scalar form
+#: The calls of one kernel after which a float call is compiled (the library's own counts).
+CALLS_TO_COMPILE = (_fast_kernels.FLOAT_CALLS_TO_LOAD, _fast_kernels.FLOAT_CALLS_TO_COMPILE)
 
 
 def cpu_model() -> str:
@@ -82,6 +85,16 @@ def cpu_model() -> str:
     except OSError:
         pass
     return platform.processor() or "unknown CPU"
+
+
+def float_kernels(compiled: bool) -> None:
+    """Python float calls from now on: through their compiled scalar forms from the first call
+    (the state that a loop of calls reaches, see ``_fast_kernels.FLOAT_CALLS_TO_LOAD``), or
+    through the straight-line Python (the state before, and without numba)."""
+    calls = 1 if compiled else 2**62
+    _fast_kernels.FLOAT_CALLS_TO_LOAD = _fast_kernels.FLOAT_CALLS_TO_START = calls
+    _fast_kernels.FLOAT_CALLS_TO_COMPILE = calls
+    _fast_kernels.forget_float_kernels()
 
 
 def numpy_only(call: Callable[[], object]) -> Callable[[], object]:
@@ -375,16 +388,21 @@ def bench_single(
     quick: bool,
     missing: dict[str, str],
 ) -> Row:
+    python = None
+    if _fast.available():  # the straight-line Python, timed as information
+        float_kernels(compiled=False)
+        mecvoo_call()  # builds the straight-line Python
+        python = Measure(PYTHON_PATH, per_call(mecvoo_call, repeats, quick), [])
+        float_kernels(compiled=True)
     mine, others = run_checks(mecvoo_call, self_check, candidates)
+    measures = {
+        c.label: Measure(c.label, per_call(c.call, repeats, quick), chk)
+        for c, chk in zip(candidates, others, strict=True)
+    }
+    if python is not None:
+        measures[PYTHON_PATH] = python
     return Row(
-        case,
-        "us",
-        Measure("mecvoo", per_call(mecvoo_call, repeats, quick), mine),
-        {
-            c.label: Measure(c.label, per_call(c.call, repeats, quick), chk)
-            for c, chk in zip(candidates, others, strict=True)
-        },
-        missing,
+        case, "us", Measure("mecvoo", per_call(mecvoo_call, repeats, quick), mine), measures, missing
     )
 
 
@@ -557,12 +575,26 @@ def print_targets(rows: dict[str, Row], singles: list[Row], n: int) -> None:
     for row in singles:
         micros = row.mecvoo.seconds * 1e6
         limit = SINGLE_CALL_LIMIT_US.get(row.case)
+        python = row.others.get(PYTHON_PATH)
         if limit is None:
             print(f"  single float call        {row.case:<30} {micros:5.2f} us (information)")
-            continue
-        status = "MET" if micros <= limit else "NOT MET"
+        else:
+            status = "MET" if micros <= limit else "NOT MET"
+            engine = "compiled" if python is not None else "straight-line Python (no numba)"
+            print(
+                f"  single float call        {row.case:<30} {micros:5.2f} us <= {limit:g} us  "
+                f"{status} ({engine})"
+            )
+        if python is not None:
+            print(
+                f"  {'':<24} before compiling (straight-line Python): "
+                f"{python.seconds * 1e6:5.2f} us (information)"
+            )
+    if any(PYTHON_PATH in row.others for row in singles):
         print(
-            f"  single float call        {row.case:<30} {micros:5.2f} us <= {limit:g} us  {status}"
+            "  A float call is compiled once its kernel has been called "
+            f"{CALLS_TO_COMPILE[0]:,} to {CALLS_TO_COMPILE[1]:,} times\n  in the process "
+            "(_fast_kernels.FLOAT_CALLS_TO_*); timed here compiled from the first call."
         )
     print()
 

@@ -55,7 +55,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COMPILED_MIN_SIZE", "compiled_batch", "python_kernel"]
+__all__ = ["COMPILED_MIN_SIZE", "compiled_batch", "float_kernel", "python_kernel"]
 
 #: Smallest batch (points after broadcasting) that takes the compiled loop. Measured with
 #: ``python benchmarks/bench_earth.py --threshold`` on 2 cores (AMD EPYC, shared): the compiled
@@ -813,6 +813,179 @@ def _build_python(kernel: Callable, count: int, parameters: tuple, math_ns) -> C
     return function
 
 
+# --- Python floats: straight-line Python, then a compiled scalar function ------------------------
+
+#: Calls of one kernel on Python floats (in one process) after which its compiled scalar form
+#: (:func:`_build_scalar`) replaces the straight-line Python, by what getting it costs. Measured
+#: on 2 cores (AMD EPYC, shared): the compiled call saves about 3 us (``ecef_to_geodetic``'s
+#: kernel: 3.2 us of Python, 0.6 us compiled); its machine code takes 0.02 s to load from
+#: numba's disk cache once numba runs in the process, about 0.5 s more when numba must start
+#: first, and 1.4 s to compile. Each count is that cost divided by the saving (the ski-rental
+#: rule: switch once the calls have lost as much time as switching costs), so a loop of calls
+#: never spends more than about twice what the best choice in hindsight would have, and a
+#: few calls never start numba.
+FLOAT_CALLS_TO_LOAD = 10_000
+FLOAT_CALLS_TO_START = 200_000
+FLOAT_CALLS_TO_COMPILE = 500_000
+
+
+class FloatKernel:
+    """How one kernel is evaluated on Python floats now, and the calls left before that changes.
+
+    ``function(*inputs)`` returns the list of outputs (straight-line Python) while ``outputs``
+    is 0; once compiled (``compiled``, the numba dispatcher), ``function(*inputs, out)`` writes
+    the ``outputs`` values into a float64 array ``out`` of that size (which costs less than
+    boxing a tuple of floats and converting it to an array).
+    """
+
+    __slots__ = (
+        "calls", "compiled", "count", "function", "kernel", "outputs", "parameters", "source"
+    )
+
+    def __init__(self, kernel: Callable, count: int, parameters: tuple, function) -> None:
+        self.kernel, self.count, self.parameters = kernel, count, parameters
+        self.function = function
+        self.outputs = 0
+        self.compiled = None  # the numba dispatcher of the compiled form
+        self.calls = FLOAT_CALLS_TO_LOAD if function is not None else 0
+        self.source: str | None = None  # of the compiled scalar function, once traced
+
+    def inline(self) -> tuple:
+        """What :data:`FLOAT_COMPILED` holds of a compiled entry."""
+        return (self.parameters, self.count, self.function, self.outputs)
+
+
+_FLOAT: dict[tuple, FloatKernel] = {}
+_FLOAT_LAST: dict[Callable, FloatKernel] = {}
+_STARTED: list[bool] = []  # numba has compiled or loaded something in this process
+#: kernel -> (parameters, count, function, outputs) of its last compiled form, for
+#: ``_MathNamespace.blockwise`` to check inline (a tuple is the quickest to read)
+FLOAT_COMPILED: dict[Callable, tuple] = {}
+
+
+def float_kernel(kernel: Callable, count: int, parameters: tuple, math_ns) -> FloatKernel | None:
+    """How ``kernel(*inputs, *parameters, math_ns)`` is evaluated on ``count`` Python floats;
+    None if the tracer cannot follow the kernel.
+
+    The kernel's straight-line Python (:func:`python_kernel`) until it has been called often
+    enough for compiling to pay (:data:`FLOAT_CALLS_TO_LOAD`); then, where numba is installed,
+    a compiled scalar function of the graph and printer of the batch loops, which agrees with
+    the numpy path to round-off. The last entry of each kernel is checked first: comparing the
+    parameters' tuple stops at their identity, which is much cheaper than hashing an Ellipsoid.
+    """
+    entry = _FLOAT_LAST.get(kernel)
+    if entry is None or entry.parameters != parameters or entry.count != count:
+        key = (kernel, count, parameters)
+        try:
+            entry = _FLOAT.get(key)
+        except TypeError:  # unhashable parameters
+            return None
+        if entry is None:
+            function = python_kernel(kernel, count, parameters, math_ns)
+            entry = _FLOAT[key] = FloatKernel(kernel, count, parameters, function)
+        _FLOAT_LAST[kernel] = entry
+        if entry.outputs:
+            FLOAT_COMPILED[kernel] = entry.inline()
+    calls = entry.calls
+    if calls:
+        entry.calls = calls - 1
+        if calls == 1:
+            _promote(entry)
+    return entry if entry.function is not None else None
+
+
+def forget_float_kernels() -> None:
+    """Forget how each kernel is evaluated on floats and how often it was called (tests and
+    benchmarks: the next calls start again from the straight-line Python)."""
+    with _LOCK:
+        _FLOAT.clear()
+        _FLOAT_LAST.clear()
+        FLOAT_COMPILED.clear()
+
+
+def _promote(entry: FloatKernel) -> None:
+    """The calls of ``entry`` have run out: compile its scalar function if that pays now, else
+    count down to when it will (:data:`FLOAT_CALLS_TO_LOAD` and the two counts after it)."""
+    import importlib.util
+
+    if importlib.util.find_spec("numba") is None:
+        return
+    with _LOCK:
+        if entry.source is None:
+            from mecvoo._backend.namespaces import NUMPY
+
+            entry.source = _scalar_source(entry, NUMPY) or ""
+            cached = bool(entry.source) and _machine_code_cached(entry.source)
+            if entry.source and not (cached and _STARTED):
+                later = FLOAT_CALLS_TO_START if cached else FLOAT_CALLS_TO_COMPILE
+                entry.calls = max(1, later - FLOAT_CALLS_TO_LOAD)
+                return
+        if entry.source and not entry.outputs:
+            compiled = _build_scalar(entry.source, entry.count)
+            if compiled is not None:
+                entry.compiled, entry.function, entry.outputs = compiled
+                FLOAT_COMPILED[entry.kernel] = entry.inline()
+
+
+def _scalar_source(entry: FloatKernel, numpy_ns) -> str | None:
+    """The module of the kernel's compiled scalar function ``scalar(x0, ..., out)``: the kernel
+    traced with the numpy namespace on float64 scalars, printed as the per-point function of
+    the vectorised loops is (:func:`_exact_function`: the rare branches in ``if`` blocks)."""
+    signature = [("f8", True)] * entry.count
+    try:
+        graph, inputs, outputs = _trace(
+            entry.kernel, entry.parameters, lambda g: _numpy_tracer(numpy_ns, g), signature
+        )
+    except Untraceable:
+        return None
+    printer = _Printer(graph, outputs, _input_names(inputs, "x", "x"), "numba")
+    body = printer.block((), outputs, "    ", printer.names)
+    stores = [
+        f"    out[{row}] = {printer.value(item, 'f8', printer.names)}"
+        for row, item in enumerate(outputs)
+    ]
+    arguments = ", ".join([*(f"x{i}" for i in range(len(inputs))), "out"])
+    kernel = entry.kernel
+    return (
+        f"# generated by mecvoo._fast_kernels from {kernel.__module__}.{kernel.__qualname__}\n"
+        f"# parameters: {', '.join(map(_describe, entry.parameters))}\n"
+        f"# outputs: {len(outputs)}\nimport numpy as np\n\n\n"
+        f"def scalar({arguments}):\n" + "".join(f"{line}\n" for line in body + stores)
+    )
+
+
+def _build_scalar(source: str, count: int):
+    """The module's ``scalar`` compiled by numba for ``count`` float64 and a float64 array
+    (loaded from numba's disk cache if it is there; no other signature is compiled later: an
+    int argument is converted), with its number of outputs; None if numba cannot compile it."""
+    import numba
+
+    scope = _load(source)
+    options = {"error_model": "numpy", "nogil": True}
+    function = numba.njit(cache=scope["__file__"] is not None, **options)(scope["scalar"])
+    try:
+        function.compile((*(numba.float64,) * count, numba.float64[::1]))
+    except numba.core.errors.NumbaError:  # pragma: no cover - the straight-line Python stays
+        return None
+    function.disable_compile()
+    function.source = source
+    _STARTED.append(True)
+    outputs = int(source.split("# outputs: ", 1)[1].split("\n", 1)[0])
+    # the compiled signature's own entry point: the same machine code, called without the
+    # dispatcher's search by argument types (0.5 us instead of 0.8 us for 3 floats)
+    (overload,) = function.overloads.values()
+    return function, getattr(overload, "entry_point", function), outputs
+
+
+def _machine_code_cached(source: str) -> bool:
+    """Whether numba's disk cache holds machine code of a generated module (its index file is
+    written next to the module's source, in ``__pycache__``)."""
+    path = _source_path(source)
+    if path is None or not path.exists():
+        return False
+    return any((path.parent / "__pycache__").glob(f"{path.stem}.*.nbi"))
+
+
 # --- numba loops over a batch --------------------------------------------------------------------
 
 _COMPILED: dict[tuple, Any] = {}
@@ -962,6 +1135,7 @@ def _build_loop(kernel, parameters, signature, numpy_ns):
     run = numba.njit(cache=cache, **options)(scope["run"])
     run.source = source
     run.vectorised = plan is not None
+    _STARTED.append(True)
     return run, len(outputs)
 
 
@@ -1046,14 +1220,20 @@ def cache_directory() -> Path | None:
     return None
 
 
+def _source_path(source: str) -> Path | None:
+    """Where :func:`_load` writes a generated module: named by its content's hash."""
+    directory = cache_directory()
+    if directory is None:
+        return None
+    return directory / f"kernel_{hashlib.sha256(source.encode()).hexdigest()[:24]}.py"
+
+
 def _load(source: str) -> dict:
     """Execute a generated module from a file named by its content's hash, so that numba can
     cache its compiled code between processes (the file is written once and never changed)."""
-    directory = cache_directory()
     digest = hashlib.sha256(source.encode()).hexdigest()[:24]
-    path = None
-    if directory is not None:
-        path = directory / f"kernel_{digest}.py"
+    path = _source_path(source)
+    if path is not None:
         if not path.exists() or path.read_text() != source:
             temporary = path.with_suffix(f".{os.getpid()}.tmp")
             try:

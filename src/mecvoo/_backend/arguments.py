@@ -419,7 +419,7 @@ class Components(Kind):
             self.fast = (
                 f"type({{v}}) is tuple and len({{v}}) == {count} and "
                 + " and ".join(f"type({item}) is float" for item in items)
-                + f" and ({total}) - ({total}) == 0.0"
+                + f" and (_total := {total}) - _total == 0.0"
             )
             self.fast_flags = FLOAT
 
@@ -889,6 +889,7 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
         "_symbolic": symbolic,
     }
     header, body = [], []
+    lane: list[str] | None = []  # the fast lane's tests (None: some argument always needs work)
     keyword_only = False
     for i, parameter in enumerate(parameters):
         kind = kinds[parameter.name]
@@ -903,14 +904,23 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
         header.append(text)
         name = parameter.name
         tests = []
+        passes = []  # the tests after which the value goes to the function as it is
         if parameter.default is not parameter.empty:  # the default, normalised once
             scope[f"_n{i}"], default_flags = kind.normalise(parameter.default, name)
             tests.append((f"{name} is _d{i}", f"{name} = _n{i}; f{i} = {default_flags}"))
+            if not default_flags & ~FLOAT and scope[f"_n{i}"] is parameter.default:
+                passes.append(f"{name} is _d{i}")
         if kind.fast:
             tests.append((kind.fast.format(v=name), f"f{i} = {kind.fast_flags}"))
+            if not kind.fast_flags & ~FLOAT:
+                passes.append(kind.fast.format(v=name))
         if not tests and kind.__class__.normalise is Kind.normalise:
             body.append(f"    f{i} = 0")
             continue
+        if lane is not None and passes:
+            lane.append(passes[0] if len(passes) == 1 else f"({' or '.join(passes)})")
+        else:
+            lane = None
         branch = "if"
         for test, action in tests:
             body.append(f"    {branch} {test}:\n        {action}")
@@ -921,6 +931,8 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
     values = ", ".join(names)
     arguments = ", ".join(names[:positional] + [f"{n}={n}" for n in names[positional:]])
     flags = " | ".join(f"f{i}" for i in range(len(names))) or "0"
+    if lane:  # every argument a finite float in its domain, or its default: nothing to do
+        body.insert(0, f"    if {' and '.join(lane)}:\n        return _function({arguments})")
     source = (
         f"def {function.__name__}({', '.join(header)}):\n"
         + "\n".join(body)

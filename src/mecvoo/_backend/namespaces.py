@@ -35,6 +35,10 @@ from mecvoo import _fast_kernels
 __all__ = ["MATH", "NUMPY", "SYMPY", "components", "matrix_entries", "namespace", "scalar_argument"]
 
 
+_array = np.array
+_empty = np.empty
+_FLOAT_COMPILED = _fast_kernels.FLOAT_COMPILED
+
 #: Elements per block in :meth:`_NumpyNamespace.blockwise` (16384 doubles = 128 KiB an array).
 BLOCK_SIZE = 16384
 
@@ -74,11 +78,22 @@ class _MathNamespace:
 
     def blockwise(self, kernel, inputs, *parameters):
         """``vector(kernel(*inputs, *parameters, self))``, through the kernel's straight-line
-        Python form (the same floats, without the namespace's method calls)."""
-        function = _fast_kernels.python_kernel(kernel, len(inputs), parameters, self)
-        if function is not None:
-            return self.vector(function(*inputs))
-        return self.vector(kernel(*inputs, *parameters, self))
+        Python form (the same floats, without the namespace's method calls) or, once the
+        kernel has been called often enough, its compiled scalar form
+        (:func:`mecvoo._fast_kernels.float_kernel`), which writes into a new float64 array."""
+        known = _FLOAT_COMPILED.get(kernel)  # (parameters, count, function, outputs)
+        if known is not None and known[0] == parameters and known[1] == len(inputs):
+            out = _empty(known[3])
+            known[2](*inputs, out)
+            return out
+        entry = _fast_kernels.float_kernel(kernel, len(inputs), parameters, self)
+        if entry is None:
+            return _array(kernel(*inputs, *parameters, self), float)
+        if not entry.outputs:
+            return _array(entry.function(*inputs), float)
+        out = _empty(entry.outputs)
+        entry.function(*inputs, out)
+        return out
 
     def blockwise_matrix(self, kernel, inputs, *parameters):
         """A 3x3 matrix (batch axes last) from a kernel returning its 9 entries row by row."""
@@ -289,6 +304,11 @@ def namespace(*args: Any):
     ints take the ``math`` fast path. The check is a type lookup per argument (well under a
     microsecond for a few floats).
     """
+    for arg in args:  # Python floats first: the common case, in a fifth of a microsecond
+        if type(arg) is not float:
+            break
+    else:
+        return MATH
     numeric = False
     for arg in args:
         if type(arg) in _PYTHON_SCALARS:
