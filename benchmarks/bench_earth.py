@@ -402,7 +402,11 @@ def bench_single(
     if python is not None:
         measures[PYTHON_PATH] = python
     return Row(
-        case, "us", Measure("mecvoo", per_call(mecvoo_call, repeats, quick), mine), measures, missing
+        case,
+        "us",
+        Measure("mecvoo", per_call(mecvoo_call, repeats, quick), mine),
+        measures,
+        missing,
     )
 
 

@@ -31,7 +31,7 @@ import textwrap
 
 import numpy as np
 import pytest
-from hypothesis import example, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from mecvoo import _fast, _fast_kernels, earth, rotations
@@ -580,15 +580,234 @@ def test_python_kernels_of_rotations_are_bitwise_the_math_kernels(euler, q, seq)
         assert generated(*inputs) == kernel(*inputs, *parameters, MATH)
 
 
-def test_float_calls_take_the_straight_line_python(monkeypatch):
-    calls = []
-    original = _fast_kernels.python_kernel
+# --- compiled scalar forms of float calls ------------------------------------------------------
 
-    def spy(kernel, *args):
-        calls.append(kernel.__name__)
-        return original(kernel, *args)
+FLOAT_COUNTS = ("FLOAT_CALLS_TO_LOAD", "FLOAT_CALLS_TO_START", "FLOAT_CALLS_TO_COMPILE")
+#: the forms compiled for the first input serve the others (the fixture sets the counts only)
+REUSED = {"deadline": None, "suppress_health_check": [HealthCheck.function_scoped_fixture]}
 
-    monkeypatch.setattr(_fast_kernels, "python_kernel", spy)
-    result = earth.ecef_to_geodetic((4e6, -4.5e6, -1.7e6))
-    assert calls == ["_geodetic_components"]
+
+@pytest.fixture
+def float_counts(monkeypatch):
+    """Float calls start again from the straight-line Python; ``set(n)`` sets the counts."""
+
+    def set_counts(calls):
+        for name in FLOAT_COUNTS:
+            monkeypatch.setattr(_fast_kernels, name, calls)
+        _fast_kernels.forget_float_kernels()
+
+    yield set_counts
+    _fast_kernels.forget_float_kernels()
+
+
+def compiled_form(kernel, inputs, parameters):
+    """The compiled scalar form of a kernel on floats (the counts set to 1 beforehand)."""
+    MATH.blockwise(kernel, inputs, *parameters)
+    entry = _fast_kernels.float_kernel(kernel, len(inputs), parameters, MATH)
+    assert entry.compiled is not None, kernel.__name__
+    return entry
+
+
+def run_compiled(entry, inputs):
+    out = np.empty(entry.outputs)
+    entry.function(*inputs, out)
+    return out
+
+
+def numpy_kernel(kernel, inputs, parameters):
+    """The numpy path on one point (a batch of one: below the compiled loops' size)."""
+    with np.errstate(all="ignore"):
+        return NUMPY.blockwise(kernel, tuple(np.array([x]) for x in inputs), *parameters)
+
+
+def test_float_calls_take_the_straight_line_python_then_the_compiled_form(float_counts):
+    float_counts(3)
+    p = (4e6, -4.5e6, -1.7e6)
+    first = earth.ecef_to_geodetic(p)
+    (entry,) = _fast_kernels._FLOAT.values()
+    assert entry.compiled is None and not entry.outputs  # the straight-line Python
+    assert entry.function is _fast_kernels.python_kernel(
+        earth._geodetic_components, 3, (WGS84,), MATH
+    )
+    for _ in range(3):
+        earth.ecef_to_geodetic(p)
+    assert entry.compiled is not None and entry.outputs == 3
+    assert _fast_kernels.FLOAT_COMPILED[earth._geodetic_components][2] is entry.function
+    result = earth.ecef_to_geodetic(p)
     assert result.shape == (3,) and result.dtype == np.float64
+    r = np.array(p)[:, None]
+    assert_geodetic_round_off(result[:, None], first[:, None], r)
+    assert_geodetic_round_off(result[:, None], numpy_path(earth.ecef_to_geodetic, r), r)
+
+
+def test_a_few_float_calls_do_not_start_numba(tmp_path):
+    script = textwrap.dedent(
+        """
+        import sys
+        from mecvoo import earth, rotations
+        for _ in range(1000):
+            lat, lon, h = earth.ecef_to_geodetic((4e6, -4.5e6, -1.7e6))
+            earth.geodetic_to_ecef(lat, lon, h)
+            earth.look_angles((2e7, 1e6, 1e6), lat, lon, h)
+            rotations.dcm_from_euler((0.1, 0.2, 0.3))
+        print("numba" in sys.modules)
+        """
+    )
+    environment = {"MECVOO_CACHE_DIR": str(tmp_path), "PATH": "/usr/bin:/bin"}
+    environment["PYTHONPATH"] = ":".join(sys.path)
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, env=environment
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split()[-1] == "False"
+
+
+def geodetic_cases(lat, lon, h, r):
+    return [
+        (earth._geodetic_components, r, (WGS84,)),
+        (earth._geodetic_components, r, (earth.Sphere(6371e3),)),
+        (earth._ecef_components, (lat, lon, h), (WGS84,)),
+        (earth._relative_kernel, (*r, lat, lon, h), (WGS84, earth._aer_components)),
+        (earth._relative_kernel, (*r, lat, lon, h), (WGS84, earth._ned_order)),
+        (earth._absolute_from_aer, (lon, lat, abs(h), lat, lon, h), (WGS84,)),
+        (earth._ned_from_ecef_entries, (lat, lon), ()),
+    ]
+
+
+@settings(max_examples=60, **REUSED)
+@given(latitudes, angles, heights, st.tuples(finite, finite, finite))
+def test_compiled_float_forms_of_the_earth_agree_with_numpy_and_python(
+    float_counts, lat, lon, h, r
+):
+    float_counts(1)
+    for kernel, inputs, parameters in geodetic_cases(lat, lon, h, r):
+        compiled = run_compiled(compiled_form(kernel, inputs, parameters), inputs)
+        python = _fast_kernels.python_kernel(kernel, len(inputs), parameters, MATH)(*inputs)
+        reference = numpy_kernel(kernel, inputs, parameters)
+        if kernel is earth._geodetic_components:
+            point = np.array(r)[:, None]
+            assert_geodetic_round_off(compiled[:, None], reference, point)
+            assert_geodetic_round_off(np.array(python)[:, None], compiled[:, None], point)
+        else:
+            assert_round_off(compiled[:, None], reference)
+            assert_round_off(np.array(python)[:, None], compiled[:, None])
+
+
+@settings(max_examples=60, **REUSED)
+@given(
+    st.tuples(angles, angles, angles),
+    st.tuples(finite, finite, finite, finite).filter(any),
+    st.sampled_from(["zyx", "xyx"]),  # Tait-Bryan and proper Euler: each compiles its forms
+)
+def test_compiled_float_forms_of_rotations_agree_with_numpy_and_python(float_counts, euler, q, seq):
+    float_counts(1)
+    order = rotations._sequence(seq)
+    entries = tuple(rotations.dcm_from_euler(euler, seq).ravel().tolist())
+    cases = [
+        (rotations._dcm_entries_from_euler, euler, (order,)),
+        (rotations._quat_from_euler_parts, euler, (order,)),
+        (rotations._euler_from_quat_kernel, q, (order,)),
+        (rotations._dcm_entries_from_quat, q, ()),
+        (rotations._quat_from_dcm_entries, entries, ()),
+        (rotations._euler_from_dcm_entries, entries, (order,)),
+    ]
+    for kernel, inputs, parameters in cases:
+        compiled = run_compiled(compiled_form(kernel, inputs, parameters), inputs)
+        python = _fast_kernels.python_kernel(kernel, len(inputs), parameters, MATH)(*inputs)
+        # 4 ulp of pi (angles, 2.8e-15 rad; DCM entries and unit quaternions are at most 1):
+        # the math namespace's norm is hypot, numpy's a sqrt, and the angles of an unnormalised
+        # quaternion come through an atan2 of products that carry their own round-off
+        reference = numpy_kernel(kernel, inputs, parameters)[:, 0]
+        np.testing.assert_array_equal(np.isnan(compiled), np.isnan(reference))
+        scale = ULPS * np.finfo(float).eps * max(math.pi, np.nanmax(np.abs(reference)))
+        np.testing.assert_allclose(compiled, reference, rtol=0, atol=scale)
+        np.testing.assert_allclose(python, compiled, rtol=0, atol=scale)
+
+
+def test_compiled_ecef_to_geodetic_on_every_branch(float_counts):
+    """Edge points through the public float call, compiled: the documented values (poles,
+    equator, centre), mpmath (beyond 2 a / eps Earth is a point: geocentric latitude, |r|),
+    the numpy path and the straight-line Python; NaN and inf give what the numpy path gives
+    (NaN for NaN), without a warning."""
+    import mpmath
+
+    float_counts(1)
+    points = edge_points()
+    expected = {
+        0: (math.pi / 2, 0.0, -B),  # Earth's centre maps to the north pole, h = -b
+        1: (math.pi / 2, 0.0, 0.0),
+        2: (-math.pi / 2, 0.0, 100.0),
+        3: (0.0, 0.0, 0.0),
+    }
+    python = _fast_kernels.python_kernel(earth._geodetic_components, 3, (WGS84,), MATH)
+    for k in range(points.shape[1]):
+        p = tuple(points[:, k].tolist())
+        got = no_warnings(earth.ecef_to_geodetic, p)
+        column = points[:, k : k + 1]
+        assert_geodetic_round_off(got[:, None], numpy_path(earth.ecef_to_geodetic, column), column)
+        assert_geodetic_round_off(
+            no_warnings(MATH.blockwise, earth._geodetic_components, p, WGS84)[:, None],
+            got[:, None],
+            column,
+        )
+        if all(map(math.isfinite, p)):
+            assert_geodetic_round_off(np.array(python(*p))[:, None], got[:, None], column)
+        if k in expected:
+            np.testing.assert_allclose(got[:2], expected[k][:2], rtol=0, atol=1e-15)
+            assert got[2] == pytest.approx(expected[k][2], abs=8 * np.finfo(float).eps * A)
+        if k == 7:  # beyond 2 a / eps
+            x, y, z = map(mpmath.mpf, p)
+            with mpmath.workdps(40):
+                lat = float(mpmath.atan2(z, mpmath.hypot(x, y)))
+                distance = float(mpmath.sqrt(x * x + y * y + z * z))
+            assert got[0] == pytest.approx(lat, abs=1e-15)
+            assert got[2] == pytest.approx(distance, rel=1e-15)
+    assert np.isnan(no_warnings(earth.ecef_to_geodetic, (math.nan, 1.0, 2.0))).any()
+    entry = compiled_form(earth._geodetic_components, (1.0, 2.0, 3.0), (WGS84,))
+    assert np.isnan(no_warnings(run_compiled, entry, (math.nan, 1.0, 2.0))).all()
+
+
+@settings(max_examples=100, **REUSED)
+@given(latitudes, angles, st.floats(-1e5, 1e5))
+def test_compiled_ecef_to_geodetic_against_mpmath(float_counts, lat, lon, h):
+    """The geodetic point back from its ECEF position computed by mpmath at 40 digits (IOGP
+    GN 7-2, section 4.1.1), rounded to floats: 2e-15 rad, and 2e-9 m in height (the position's
+    rounding is 0.5 ulp of 6.4e6 m, 5e-10 m)."""
+    import mpmath
+
+    float_counts(1)
+    with mpmath.workdps(40):
+        a, e2 = mpmath.mpf(A), mpmath.mpf(WGS84.e2)
+        s, c = mpmath.sin(lat), mpmath.cos(lat)
+        n = a / mpmath.sqrt(1 - e2 * s * s)
+        r = (
+            float((n + h) * c * mpmath.cos(lon)),
+            float((n + h) * c * mpmath.sin(lon)),
+            float((n * (1 - e2) + h) * s),
+        )
+    got = earth.ecef_to_geodetic(r)
+    got = earth.ecef_to_geodetic(r)  # compiled from the second call on (counts of 1)
+    assert _fast_kernels.FLOAT_COMPILED[earth._geodetic_components][0] == (WGS84,)
+    assert got[0] == pytest.approx(lat, abs=2e-15)
+    assert abs(math.remainder(got[1] - lon, 2 * math.pi)) * math.cos(lat) <= 2e-15
+    assert got[2] == pytest.approx(h, abs=2e-9)
+
+
+def test_integer_inputs_reach_the_compiled_form_as_floats(float_counts):
+    float_counts(1)
+    entry = compiled_form(earth._ecef_components, (0.3, 0.2, 10.0), (WGS84,))
+    np.testing.assert_array_equal(
+        run_compiled(entry, (1, 0, 0)), run_compiled(entry, (1.0, 0.0, 0.0))
+    )
+    np.testing.assert_array_equal(
+        MATH.blockwise(earth._ecef_components, (1, 0, 0), WGS84),
+        earth.geodetic_to_ecef(1.0, 0.0, 0.0),
+    )
+
+
+def no_warnings(function, *args):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        return function(*args)

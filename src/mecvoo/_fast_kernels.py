@@ -839,7 +839,14 @@ class FloatKernel:
     """
 
     __slots__ = (
-        "calls", "compiled", "count", "function", "kernel", "outputs", "parameters", "source"
+        "calls",
+        "compiled",
+        "count",
+        "function",
+        "kernel",
+        "outputs",
+        "parameters",
+        "source",
     )
 
     def __init__(self, kernel: Callable, count: int, parameters: tuple, function) -> None:
