@@ -687,7 +687,11 @@ def test_compiled_float_forms_of_the_earth_agree_with_numpy_and_python(
         if kernel is earth._geodetic_components:
             point = np.array(r)[:, None]
             assert_geodetic_round_off(compiled[:, None], reference, point)
-            assert_geodetic_round_off(np.array(python)[:, None], compiled[:, None], point)
+            # on a sphere within 1e-146 R of the centre the numpy namespace's norm (a sqrt of
+            # squares, which underflow) is 0, the centre's rule (north pole), while the math
+            # namespace's hypot is not: the compiled form follows the numpy path
+            if parameters[0].f != 0 or math.hypot(*r) > 1e-140:
+                assert_geodetic_round_off(np.array(python)[:, None], compiled[:, None], point)
         else:
             assert_round_off(compiled[:, None], reference)
             assert_round_off(np.array(python)[:, None], compiled[:, None])
@@ -771,8 +775,9 @@ def test_compiled_ecef_to_geodetic_on_every_branch(float_counts):
 @given(latitudes, angles, st.floats(-1e5, 1e5))
 def test_compiled_ecef_to_geodetic_against_mpmath(float_counts, lat, lon, h):
     """The geodetic point back from its ECEF position computed by mpmath at 40 digits (IOGP
-    GN 7-2, section 4.1.1), rounded to floats: 2e-15 rad, and 2e-9 m in height (the position's
-    rounding is 0.5 ulp of 6.4e6 m, 5e-10 m)."""
+    GN 7-2, section 4.1.1), rounded to floats: 2e-15 rad, and in height 8 ulp of a, 1.1e-8 m
+    (h is |r| less the distance to the foot point: its round-off is that of |r| and a, see
+    :func:`assert_geodetic_round_off`)."""
     import mpmath
 
     float_counts(1)
@@ -790,7 +795,7 @@ def test_compiled_ecef_to_geodetic_against_mpmath(float_counts, lat, lon, h):
     assert _fast_kernels.FLOAT_COMPILED[earth._geodetic_components][0] == (WGS84,)
     assert got[0] == pytest.approx(lat, abs=2e-15)
     assert abs(math.remainder(got[1] - lon, 2 * math.pi)) * math.cos(lat) <= 2e-15
-    assert got[2] == pytest.approx(h, abs=2e-9)
+    assert got[2] == pytest.approx(h, abs=8 * np.finfo(float).eps * A)
 
 
 def test_integer_inputs_reach_the_compiled_form_as_floats(float_counts):
