@@ -363,6 +363,12 @@ def main(argv: list[str] | None = None) -> int:
     C1 = np.ascontiguousarray(M1.T)
     Q1 = Rotation.from_euler(SEQ_SCIPY, angles1_scipy).as_quat()
     q1 = tuple(float(x) for x in Q1[[3, 0, 1, 2]])
+    # float calls through their compiled scalar forms from the first call, the state that a
+    # loop of calls reaches (see mecvoo._fast_kernels.FLOAT_CALLS_TO_LOAD)
+    calls = _fast_kernels.FLOAT_CALLS_TO_LOAD, _fast_kernels.FLOAT_CALLS_TO_COMPILE
+    for name in ("FLOAT_CALLS_TO_LOAD", "FLOAT_CALLS_TO_START", "FLOAT_CALLS_TO_COMPILE"):
+        setattr(_fast_kernels, name, 1)
+    _fast_kernels.forget_float_kernels()
     single = [
         bench_single(
             "dcm_from_euler(3 floats)",
@@ -408,6 +414,11 @@ def main(argv: list[str] | None = None) -> int:
 
     print_table(f"Batch of N = {n:,} rotations (time per call on the whole batch)", batch)
     print_table("Single rotation (microseconds per call, timeit)", single)
+    if _fast.available():
+        print(
+            f"Single rotations run compiled (as after {calls[0]:,} to {calls[1]:,} calls of a "
+            "kernel in a process)."
+        )
     print("mecvoo/scipy < 1 means mecvoo is faster (lower is better).")
     print(
         "max |diff|: DCMs as mecvoo C vs scipy matrix transposed; quaternions up to sign "
