@@ -817,16 +817,15 @@ def _build_python(kernel: Callable, count: int, parameters: tuple, math_ns) -> C
 
 #: Calls of one kernel on Python floats (in one process) after which its compiled scalar form
 #: (:func:`_build_scalar`) replaces the straight-line Python, by what getting it costs. Measured
-#: on 2 cores (AMD EPYC, shared): the compiled call saves about 3 us (``ecef_to_geodetic``'s
-#: kernel: 3.2 us of Python, 0.6 us compiled); its machine code takes 0.02 s to load from
-#: numba's disk cache once numba runs in the process, about 0.5 s more when numba must start
-#: first, and 1.4 s to compile. Each count is that cost divided by the saving (the ski-rental
-#: rule: switch once the calls have lost as much time as switching costs), so a loop of calls
-#: never spends more than about twice what the best choice in hindsight would have, and a
-#: few calls never start numba.
+#: on 2 cores (AMD EPYC, shared): the compiled form saves about 3 us a call (``ecef_to_geodetic``
+#: 7.3 -> 2.6 us); its machine code takes 0.02 s to load from numba's disk cache once numba runs
+#: in the process, 1.1 s when numba must start first, and 1.4 to 2.2 s to compile. Each count
+#: is about that cost divided by the saving (the ski-rental rule: switch once the calls have
+#: lost as much time as switching costs), so a loop of calls never spends more than about twice
+#: what the best choice in hindsight would have, and a few calls never start numba.
 FLOAT_CALLS_TO_LOAD = 10_000
-FLOAT_CALLS_TO_START = 200_000
-FLOAT_CALLS_TO_COMPILE = 500_000
+FLOAT_CALLS_TO_START = 300_000
+FLOAT_CALLS_TO_COMPILE = 600_000
 
 
 class FloatKernel:
