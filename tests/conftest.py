@@ -46,3 +46,18 @@ def docs_site(tmp_path_factory) -> DocsSite:
         capture_output=True, text=True, env=environment, check=False,
     )  # fmt: skip
     return DocsSite(html, result.returncode, result.stderr)
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _float_calls_stay_python():
+    """Float calls keep their straight-line Python form for the whole session, so that a test's
+    floats do not depend on how many calls the tests before it made (the switch to the
+    compiled scalar forms after ``FLOAT_CALLS_TO_LOAD`` calls is tested on its own, with its
+    own counts, in test_fast_kernels.py)."""
+    from mecvoo import _fast_kernels
+
+    saved = _fast_kernels.FLOAT_CALLS_TO_LOAD
+    _fast_kernels.FLOAT_CALLS_TO_LOAD = 2**62
+    _fast_kernels.forget_float_kernels()  # float calls made while collecting the tests
+    yield
+    _fast_kernels.FLOAT_CALLS_TO_LOAD = saved
