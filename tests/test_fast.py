@@ -262,7 +262,14 @@ def test_a_force_function_with_a_branch_is_called_as_it_is():
             return np.array([0.0, 0.0, 100.0, 0.0, 0.0, 0.0])
         return np.zeros(6)
 
+    @numba.njit
+    def reassigning(t, state, parameters):
+        x = 2.0 * parameters[0]
+        x = x * state[0]  # a name bound twice: not one program of single assignments
+        return np.array([-x, 0.0, 0.0, 0.0, 0.0, 0.0])
+
     assert _fast._force_program(branching, rigid_body("euler").compile()) is None
+    assert _fast._force_program(reassigning, rigid_body("euler").compile()) is None
     run = simulate(rigid_body("euler"), rigid_states(1)[:, 0], 1.0, RIGID, branching,
                    dt=0.01, engine="numba")  # fmt: skip
     slow = simulate(rigid_body("euler"), rigid_states(1)[:, 0], 1.0, RIGID, branching.py_func,

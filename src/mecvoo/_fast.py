@@ -493,6 +493,8 @@ def _force_program(inputs, compiled) -> tuple | None:
                 raise _NotStraight
             values = [translate(v) for _, v in pairs]  # before the names are bound
             for (name, _), text in zip(pairs, values, strict=True):
+                if name.id in local or name.id in (time, state, parameters):
+                    raise _NotStraight  # the program assigns each name once
                 local.add(name.id)
                 statements.append((f"f_{name.id}", text))
         if not isinstance(result, ast.Return):
