@@ -237,12 +237,11 @@ def _compile_problem(model: AircraftModel, longitudinal: bool) -> _Problem:
     names = ("CL", "CD", "rho", "g", "mach")
     outputs = model.output_function(names)
     scalar_state = sp.lambdify((*(z[n] for n in unknowns), *condition.values()), state, "math")
-    scalar_outputs = sp.lambdify(
-        (*model.states, *model.inputs, *model.parameters),
-        [model.outputs[name] for name in names],
-        "math",
-        cse=True,
-    )
+    scalar_outputs = cached_function(
+        lambda: ([model.outputs[name] for name in names],
+                 (*model.states, *model.inputs, *model.parameters), None),
+        f"trim outputs {model.structure!r}", module="math", name="trim_outputs", jit=True,
+    )  # fmt: skip
     return _Problem(unknowns, equations, scalar, batched, state_function, outputs, scalar_state,
                     scalar_outputs)  # fmt: skip
 
@@ -505,11 +504,14 @@ def _newton(model, conditions, parameters, symmetric, fixed_name, fixed_value) -
     scales = _scales(problem.equations, conditions[0])
     P = parameters.tolist()
     step_scale = np.ones(len(free))
-    thrust_index = [i for i, k in enumerate(free.tolist()) if unknowns[k] == "thrust"]
+    free_list = free.tolist()
+    thrust = unknowns.index("thrust") if "thrust" in unknowns else None
+    thrust_step = free_list.index(thrust) if thrust in free_list else None
 
     def evaluate(z):
-        residual, jacobian = problem.scalar(*z, *conditions, *P)
-        return np.array(residual) / scales, np.array(jacobian)[:, free] / scales[:, None]
+        residual, jacobian = problem.scalar(*z.tolist(), *conditions, *P)
+        residual = np.asarray(residual) / scales
+        return residual, np.asarray(jacobian)[:, free] / scales[:, None]
 
     residual, jacobian = evaluate(z)
     norm = math.sqrt(residual @ residual)
@@ -532,8 +534,8 @@ def _newton(model, conditions, parameters, symmetric, fixed_name, fixed_value) -
         z, residual, jacobian, norm = trial, trial_residual, trial_jacobian, trial_norm
         if norm < best[0]:
             best = (norm, z.copy(), residual * scales)
-        if thrust_index:
-            step_scale[thrust_index] = max(1.0, abs(z[free][thrust_index].max()))
+        if thrust_step is not None:  # the thrust's step relative to the thrust itself
+            step_scale[thrust_step] = max(1.0, abs(z[thrust]))
         if norm < 1e-15 or (np.abs(factor * step) / step_scale).max() < TOLERANCE:
             break
     result = _result(model, problem, best[1], conditions, parameters, fixed_name, iterations,
