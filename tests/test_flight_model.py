@@ -274,3 +274,18 @@ def test_a_longitudinal_only_data_set_flies_symmetric(b747):
     assert lecture12.beta == 0.0 and lecture12.delta_a == 0.0
     assert np.max(np.abs(lecture12.residual)) < 1e-12
     assert replace(load_aircraft("airbus_course_lecture12")).aerodynamics["Cn_beta"] == 0.0
+
+
+def test_a_linearisation_pickles_and_copies_with_its_derivatives(b747):
+    # its derivatives are computed when first read; a pickle or a copy carries their values
+    # (a plain dict), not the trim's compiled model
+    import copy
+    import pickle
+
+    model = linearize(b747)
+    restored = pickle.loads(pickle.dumps(model))
+    assert type(restored.derivatives) is dict
+    assert restored.derivatives == dict(model.derivatives)
+    np.testing.assert_array_equal(restored.A, model.A)
+    assert restored.modes()["short_period"].wn == model.modes()["short_period"].wn
+    assert dict(copy.deepcopy(model).derivatives) == dict(model.derivatives)

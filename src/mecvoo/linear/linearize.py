@@ -83,6 +83,9 @@ class _TrimDerivatives(Mapping):
     def __repr__(self) -> str:
         return repr(self._derivatives())
 
+    def __reduce__(self):  # pickled and copied as the dict of values (not the trim's model)
+        return dict, (self._derivatives(),)
+
 
 def _derivative_function(model):
     key = "aerodynamic_derivatives"
