@@ -558,16 +558,11 @@ def test_python_kernels_of_the_earth_are_bitwise_the_math_kernels(lat, lon, h, r
         assert generated(*inputs) == kernel(*inputs, *parameters, MATH)
 
 
-@settings(max_examples=100, deadline=None)
-@given(
-    st.tuples(angles, angles, angles),
-    st.tuples(finite, finite, finite, finite).filter(any),
-    st.sampled_from(rotations.EULER_SEQUENCES),
-)
-def test_python_kernels_of_rotations_are_bitwise_the_math_kernels(euler, q, seq):
+def rotation_kernel_cases(euler, q, seq) -> list[tuple]:
+    """(kernel, float inputs, parameters) of every rotation kernel for one rotation."""
     order = rotations._sequence(seq)
-    entries = rotations.dcm_from_euler(euler, seq).ravel().tolist()
-    cases = [
+    entries = tuple(rotations.dcm_from_euler(euler, seq).ravel().tolist())
+    return [
         (rotations._dcm_entries_from_euler, euler, (order,)),
         (rotations._quat_from_euler_parts, euler, (order,)),
         (rotations._euler_from_quat_kernel, q, (order,)),
@@ -575,7 +570,16 @@ def test_python_kernels_of_rotations_are_bitwise_the_math_kernels(euler, q, seq)
         (rotations._quat_from_dcm_entries, entries, ()),
         (rotations._euler_from_dcm_entries, entries, (order,)),
     ]
-    for kernel, inputs, parameters in cases:
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    st.tuples(angles, angles, angles),
+    st.tuples(finite, finite, finite, finite).filter(any),
+    st.sampled_from(rotations.EULER_SEQUENCES),
+)
+def test_python_kernels_of_rotations_are_bitwise_the_math_kernels(euler, q, seq):
+    for kernel, inputs, parameters in rotation_kernel_cases(euler, q, seq):
         generated = _fast_kernels.python_kernel(kernel, len(inputs), parameters, MATH)
         assert generated(*inputs) == kernel(*inputs, *parameters, MATH)
 
@@ -705,17 +709,7 @@ def test_compiled_float_forms_of_the_earth_agree_with_numpy_and_python(
 )
 def test_compiled_float_forms_of_rotations_agree_with_numpy_and_python(float_counts, euler, q, seq):
     float_counts(1)
-    order = rotations._sequence(seq)
-    entries = tuple(rotations.dcm_from_euler(euler, seq).ravel().tolist())
-    cases = [
-        (rotations._dcm_entries_from_euler, euler, (order,)),
-        (rotations._quat_from_euler_parts, euler, (order,)),
-        (rotations._euler_from_quat_kernel, q, (order,)),
-        (rotations._dcm_entries_from_quat, q, ()),
-        (rotations._quat_from_dcm_entries, entries, ()),
-        (rotations._euler_from_dcm_entries, entries, (order,)),
-    ]
-    for kernel, inputs, parameters in cases:
+    for kernel, inputs, parameters in rotation_kernel_cases(euler, q, seq):
         compiled = run_compiled(compiled_form(kernel, inputs, parameters), inputs)
         python = _fast_kernels.python_kernel(kernel, len(inputs), parameters, MATH)(*inputs)
         # 4 ulp of pi (angles, 2.8e-15 rad; DCM entries and unit quaternions are at most 1):
