@@ -305,34 +305,28 @@ def _numeric_tables(reference: Reference) -> dict[str, tuple]:
     ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
     u0, v0, w0 = V * ca * cb, V * sb, V * sa * cb
     body = _CONSTANT_ROWS.copy()
-    b = body.ravel()  # a view: b[12 * row + column]
-    b[13 * 12], b[13 * 12 + 1], b[13 * 12 + 2] = u0 / V, v0 / V, w0 / V  # V
-    b[14 * 12], b[14 * 12 + 2] = -w0 / (u0 * u0 + w0 * w0), u0 / (u0 * u0 + w0 * w0)  # alpha
-    b[15 * 12], b[15 * 12 + 1], b[15 * 12 + 2] = (
-        -v0 * u0 / (V**3 * cb),
-        (1 - v0 * v0 / (V * V)) / (V * cb),
-        -v0 * w0 / (V**3 * cb),
-    )  # beta; fmt: skip
+    speed, attack, slip, path = (_ROW_INDEX[name] for name in ("V", "alpha", "beta", "gamma"))
+    body[speed, 0], body[speed, 1], body[speed, 2] = u0 / V, v0 / V, w0 / V
+    body[attack, 0], body[attack, 2] = -w0 / (u0 * u0 + w0 * w0), u0 / (u0 * u0 + w0 * w0)
+    body[slip, 0] = -v0 * u0 / (V**3 * cb)
+    body[slip, 1] = (1 - v0 * v0 / (V * V)) / (V * cb)
+    body[slip, 2] = -v0 * w0 / (V**3 * cb)
     st, ct, sf, cf = math.sin(theta), math.cos(theta), math.sin(phi), math.cos(phi)
     climb = u0 * st - v0 * sf * ct - w0 * cf * ct
     cg = math.cos(math.asin(climb / V))
-    path = 16 * 12  # gamma
-    for k, (d, speed) in enumerate(((st, u0), (-sf * ct, v0), (-cf * ct, w0))):
-        b[path + k] = (d / V - climb * (speed / V) / V**2) / cg
-    b[path + 7] = (u0 * ct + v0 * sf * st + w0 * cf * st) / V / cg
-    b[path + 6] = (-v0 * cf * ct + w0 * sf * ct) / V / cg
-    stability = body.copy()
-    s = stability.ravel()
+    for k, (d, velocity) in enumerate(((st, u0), (-sf * ct, v0), (-cf * ct, w0))):
+        body[path, k] = (d / V - climb * (velocity / V) / V**2) / cg
+    body[path, 7] = (u0 * ct + v0 * sf * st + w0 * cf * st) / V / cg
+    body[path, 6] = (-v0 * cf * ct + w0 * sf * ct) / V / cg
+    stability = body.copy()  # u, w and p, r turned by alpha; the Euler angles below
     for row, column, value in ((0, 0, ca), (0, 2, sa), (2, 0, -sa), (2, 2, ca),
                                (3, 3, ca), (3, 5, sa), (5, 3, -sa), (5, 5, ca)):  # fmt: skip
-        s[12 * row + column] = value
+        stability[row, column] = value
     phi_s, theta_s = (float(x) for x in reference.stability_attitude())
     rotation = [[ca, 0, sa], [0, 1, 0], [-sa, 0, ca]]
     euler = _matmul(_euler_matrix_inverse(math, phi_s, theta_s),
                     _matmul(rotation, _euler_matrix(math, phi, theta)))  # fmt: skip
-    for i in range(3):
-        for j in range(3):
-            s[12 * (6 + i) + 6 + j] = euler[i][j]
+    stability[6:9, 6:9] = euler
     return {"body": (body, _ROW_INDEX), "stability": (stability, _ROW_INDEX)}
 
 
