@@ -568,11 +568,9 @@ _dgesv = None
 
 def _scales(equations: tuple[str, ...], V) -> np.ndarray:
     """Residuals in comparable units: accelerations over g, rates as they are, climb over V."""
-    if type(V) is float:
-        return np.array([9.80665 if name in ("u_dot", "v_dot", "w_dot") else
-                         (V if name == "climb" else 1.0) for name in equations])  # fmt: skip
-    V = np.asarray(V, dtype=float)
-    ones = np.ones_like(V)
+    if type(V) is not float:  # one trim: floats; a batch: one row of the batch's shape each
+        V = np.asarray(V, dtype=float)
+    ones = 1.0 if type(V) is float else np.ones_like(V)
     rows = [
         9.80665 * ones if name in ("u_dot", "v_dot", "w_dot") else (V if name == "climb" else ones)
         for name in equations
@@ -670,14 +668,7 @@ def _result(
         outputs = problem.scalar_outputs(*state, *controls, *P)
     CL, CD, rho, g, mach = outputs
     V = conditions[0]
-    load_factor = (
-        0.5
-        * rho
-        * (V if type(V) is float else np.asarray(V)) ** 2
-        * named["S"]
-        * CL
-        / (named["m"] * g)
-    )
+    load_factor = 0.5 * rho * V**2 * named["S"] * CL / (named["m"] * g)
     shape = batch
 
     def out(value):

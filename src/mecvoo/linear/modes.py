@@ -144,8 +144,8 @@ def _body_columns(states: tuple[str, ...], axes: str) -> tuple[tuple[int, ...], 
     return columns, [j for j in range(12) if j not in columns]
 
 
-_BODY_COLUMN = {name: _states._ROW_INDEX[name] for name in (*_states.BODY_STATES, "x_n", "y_n",
-                                                            "z_n")}  # fmt: skip
+#: the rigid-body states (and their aliases x_n, y_n, z_n) by their column of the tables
+_BODY_COLUMN = {name: row for name, row in _states._ROW_INDEX.items() if row < 12}
 
 
 @dataclass(frozen=True)
