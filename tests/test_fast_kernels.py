@@ -707,6 +707,9 @@ def test_compiled_float_forms_of_the_earth_agree_with_numpy_and_python(
     st.tuples(finite, finite, finite, finite).filter(any),
     st.sampled_from(["zyx", "xyx"]),  # Tait-Bryan and proper Euler: each compiles its forms
 )
+# found by hypothesis: phi = +pi from the Python form, -pi compiled; near gimbal lock
+@example(euler=(0.0, 7.973775265508616, 0.34765625), q=(0.0, 0.0, 0.0, 1.0), seq="zyx")
+@example(euler=(0.0625, -1.5625, 1.0), q=(0.0, 0.0, 0.0, 1.0), seq="zyx")
 def test_compiled_float_forms_of_rotations_agree_with_numpy_and_python(float_counts, euler, q, seq):
     float_counts(1)
     for kernel, inputs, parameters in rotation_kernel_cases(euler, q, seq):
@@ -719,6 +722,13 @@ def test_compiled_float_forms_of_rotations_agree_with_numpy_and_python(float_cou
         np.testing.assert_array_equal(np.isnan(compiled), np.isnan(reference))
         scale = ULPS * np.finfo(float).eps * max(math.pi, np.nanmax(np.abs(reference)))
         np.testing.assert_allclose(compiled, reference, rtol=0, atol=scale)
+        if kernel in (rotations._euler_from_quat_kernel, rotations._euler_from_dcm_entries):
+            # the straight-line Python (the math namespace's operations) against the compiled
+            # form (the numpy path's): Euler angles compare as the rotation they describe. At
+            # +-pi a few ulp of round-off choose the sign, and near gimbal lock the angles are
+            # ill-conditioned (by 1/cos(theta)) while the rotation is not
+            python = rotations.dcm_from_euler(tuple(python), seq)
+            compiled = rotations.dcm_from_euler(tuple(compiled.tolist()), seq)
         np.testing.assert_allclose(python, compiled, rtol=0, atol=scale)
 
 
