@@ -24,6 +24,7 @@ and, in float32, far points and huge ones.
 
 from __future__ import annotations
 
+import inspect
 import math
 import subprocess
 import sys
@@ -664,6 +665,59 @@ def test_a_few_float_calls_do_not_start_numba(tmp_path):
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout.split()[-1] == "False"
+
+
+def routed(module):
+    """The public functions of ``module`` whose wrapper calls a compiled kernel itself."""
+    return [
+        getattr(module, name)
+        for name in module.__all__
+        if hasattr(getattr(module, name), "__mecvoo_float_route__")
+    ]
+
+
+def route_arguments(function, lat, lon, h, r):
+    """Floats for each parameter of a routed function of mecvoo.earth, by parameter name."""
+    values = {"lat": lat, "lat0": lat, "lon": lon, "lon0": lon, "h": h, "h0": h}
+    values |= {"azimuth": lon, "elevation": 0.3 * lat, "slant_range": abs(h) + 1.0}
+    names = [name for name in inspect.signature(function).parameters if name != "model"]
+    return [tuple(r) if name.startswith("r_") else values[name] for name in names]
+
+
+def test_the_earth_routes_cover_its_point_functions():
+    names = {function.__name__ for function in routed(earth)}
+    assert names == {
+        "geodetic_to_ecef", "ecef_to_geodetic", "ecef_to_enu", "ecef_to_ned", "enu_to_ecef",
+        "ned_to_ecef", "look_angles", "aer_to_ecef",
+    }  # fmt: skip
+
+
+@settings(max_examples=25, **REUSED)
+@given(latitudes, angles, st.floats(-1e4, 4e7), st.tuples(finite, finite, finite))
+def test_float_routes_call_the_kernel_the_body_calls(float_counts, lat, lon, h, r):
+    """Each routed function, on floats, once its kernel is compiled: the wrapper's route is
+    taken (it learnt the compiled form) and returns the body's result bit for bit, so the route
+    names the body's kernel, inputs in the body's order and its parameters; another model goes
+    through the body, and forgetting the compiled forms forgets the routes."""
+    float_counts(1)
+    for function in routed(earth):
+        route = function.__mecvoo_float_route__
+        arguments = route_arguments(function, lat, lon, h, r)
+        function(*arguments)  # compiles the kernel's scalar form
+        routed_result = function(*arguments)  # learns it
+        assert route.known is not None, function.__name__
+        assert route.known[2] is WGS84
+        again = function(*arguments)  # through the route
+        body = function.__wrapped__(*arguments)
+        assert again.dtype == np.float64 and again.shape == (3,)
+        np.testing.assert_array_equal(again, body, err_msg=function.__name__)
+        np.testing.assert_array_equal(routed_result, body, err_msg=function.__name__)
+        sphere = earth.Sphere(6371e3)
+        np.testing.assert_array_equal(
+            function(*arguments, sphere), function.__wrapped__(*arguments, sphere)
+        )
+    _fast_kernels.forget_float_kernels()
+    assert all(function.__mecvoo_float_route__.known is None for function in routed(earth))
 
 
 def geodetic_cases(lat, lon, h, r):

@@ -907,6 +907,84 @@ def forget_float_kernels() -> None:
         _FLOAT.clear()
         _FLOAT_LAST.clear()
         FLOAT_COMPILED.clear()
+        for route in _ROUTES:
+            route.known = None
+
+
+class FloatRoute:
+    """A public function whose numeric work is one ``ns.blockwise(kernel, inputs, *parameters)``
+    call, declared so that its ``accepts`` wrapper can call the kernel's compiled scalar form
+    itself once there is one (:func:`float_route`).
+
+    The wrapper's fast lane (every argument a finite Python float in its domain, or its
+    default) then skips the function's body, :func:`~mecvoo._backend.namespaces.namespace` and
+    the ``blockwise`` lookup: ``ecef_to_geodetic`` on 3 floats costs the lane's type tests, one
+    array and the compiled call (about 1.5 us instead of 3). Until the kernel is compiled, and
+    for parameters other than the ones it was compiled for, the lane calls the function as
+    before and, once :data:`FLOAT_COMPILED` holds the kernel's compiled form for that call's
+    parameters, keeps it in :attr:`known` (``(function, outputs, *variable parameters)``,
+    checked by identity).
+
+    ``inputs`` are the function's parameters whose floats are the kernel's inputs, in order (a
+    :class:`~mecvoo._backend.arguments.Components` parameter gives its components);
+    ``parameters`` are the kernel's parameters, each the name of one of the function's
+    parameters (variable) or of a module-level object (constant, e.g. a finishing kernel).
+    """
+
+    __slots__ = ("constants", "inputs", "kernel", "known", "module", "name", "parameters")
+
+    def __init__(self, kernel: str, inputs: Sequence[str], parameters: Sequence[str]) -> None:
+        self.name = kernel
+        self.inputs, self.parameters = tuple(inputs), tuple(parameters)
+        self.kernel = self.constants = self.module = None
+        self.known: tuple | None = None
+        _ROUTES.append(self)
+
+    def variable(self, names: Sequence[str]) -> tuple[str, ...]:
+        """The kernel parameters that are the function's parameters ``names``."""
+        return tuple(name for name in self.parameters if name in names)
+
+    def learn(self, count: int, *variable: Any) -> None:
+        """After a call that took the body: keep the kernel's compiled form if it is the one
+        for this call's parameters (``variable``: the values of :meth:`variable`'s names)."""
+        if self.kernel is None:
+            scope = sys.modules[self.module].__dict__
+            self.kernel = scope[self.name]
+            self.constants = {name: scope[name] for name in self.parameters if name in scope}
+        entry = FLOAT_COMPILED.get(self.kernel)
+        if entry is None or entry[1] != count:
+            return
+        values = iter(variable)
+        parameters = tuple(
+            self.constants[name] if name in self.constants else next(values)
+            for name in self.parameters
+        )
+        if entry[0] == parameters:
+            self.known = (entry[2], entry[3], *variable)
+
+
+_ROUTES: list[FloatRoute] = []
+
+
+def float_route(kernel: str, inputs: Sequence[str], parameters: Sequence[str] = ()) -> Callable:
+    """Declare a public function's :class:`FloatRoute` (apply it under ``accepts``)::
+
+        @accepts(r_ecef=POSITION, model=ELLIPSOID)
+        @float_route("_geodetic_components", inputs=["r_ecef"], parameters=["model"])
+        def ecef_to_geodetic(r_ecef, model=WGS84): ...
+
+    The kernel and constant parameters are looked up by name in the function's module at the
+    first call (they may be defined after it). The route must say what the body does: the
+    tests compare every routed function with its body on the compiled path.
+    """
+
+    def declare(function: Callable) -> Callable:
+        route = FloatRoute(kernel, inputs, parameters)
+        route.module = function.__module__
+        function.__mecvoo_float_route__ = route
+        return function
+
+    return declare
 
 
 def _promote(entry: FloatKernel) -> None:

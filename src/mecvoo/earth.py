@@ -40,6 +40,7 @@ from mecvoo._backend import (
     accepts,
     namespace,
 )
+from mecvoo._fast_kernels import float_route
 from mecvoo.rotations import rot_z
 
 __all__ = [
@@ -182,6 +183,7 @@ VECTOR = Components(3, "a vector of 3 components", REAL)
 
 
 @accepts(lat=LATITUDE, lon=ANGLE, h=LENGTH, model=ELLIPSOID)
+@float_route("_ecef_components", inputs=["lat", "lon", "h"], parameters=["model"])
 def geodetic_to_ecef(
     lat: Any, lon: Any, h: Any, model: Ellipsoid = WGS84
 ) -> np.ndarray | sp.Matrix:
@@ -229,6 +231,7 @@ def _ecef_from_trig(trig, h, model: Ellipsoid, ns) -> list:
 
 
 @accepts(r_ecef=POSITION, model=ELLIPSOID)
+@float_route("_geodetic_components", inputs=["r_ecef"], parameters=["model"])
 def ecef_to_geodetic(r_ecef: Any, model: Ellipsoid = WGS84) -> np.ndarray | sp.Matrix:
     """Geodetic latitude, longitude and height of an ECEF position: exact, for every point.
 
@@ -476,6 +479,9 @@ def _ned_order(east, north, up, ns) -> list:
 
 
 @accepts(r_ecef=POSITION, lat0=LATITUDE, lon0=ANGLE, h0=LENGTH, model=ELLIPSOID)
+@float_route(
+    "_relative_kernel", inputs=["r_ecef", "lat0", "lon0", "h0"], parameters=["model", "_enu_order"]
+)
 def ecef_to_enu(
     r_ecef: Any, lat0: Any, lon0: Any, h0: Any, model: Ellipsoid = WGS84
 ) -> np.ndarray | sp.Matrix:
@@ -505,6 +511,9 @@ def ecef_to_enu(
 
 
 @accepts(r_ecef=POSITION, lat0=LATITUDE, lon0=ANGLE, h0=LENGTH, model=ELLIPSOID)
+@float_route(
+    "_relative_kernel", inputs=["r_ecef", "lat0", "lon0", "h0"], parameters=["model", "_ned_order"]
+)
 def ecef_to_ned(
     r_ecef: Any, lat0: Any, lon0: Any, h0: Any, model: Ellipsoid = WGS84
 ) -> np.ndarray | sp.Matrix:
@@ -542,6 +551,7 @@ def _absolute_from_ned(north, east, down, lat0, lon0, h0, model, ns) -> list:
 
 
 @accepts(r_enu=POSITION, lat0=LATITUDE, lon0=ANGLE, h0=LENGTH, model=ELLIPSOID)
+@float_route("_absolute_ecef", inputs=["r_enu", "lat0", "lon0", "h0"], parameters=["model"])
 def enu_to_ecef(
     r_enu: Any, lat0: Any, lon0: Any, h0: Any, model: Ellipsoid = WGS84
 ) -> np.ndarray | sp.Matrix:
@@ -570,6 +580,7 @@ def enu_to_ecef(
 
 
 @accepts(r_ned=POSITION, lat0=LATITUDE, lon0=ANGLE, h0=LENGTH, model=ELLIPSOID)
+@float_route("_absolute_from_ned", inputs=["r_ned", "lat0", "lon0", "h0"], parameters=["model"])
 def ned_to_ecef(
     r_ned: Any, lat0: Any, lon0: Any, h0: Any, model: Ellipsoid = WGS84
 ) -> np.ndarray | sp.Matrix:
@@ -700,6 +711,11 @@ def _ecef_from_ned_vector(north, east, down, lat, lon, ns) -> list:
 
 
 @accepts(r_target=POSITION, lat0=LATITUDE, lon0=ANGLE, h0=LENGTH, model=ELLIPSOID)
+@float_route(
+    "_relative_kernel",
+    inputs=["r_target", "lat0", "lon0", "h0"],
+    parameters=["model", "_aer_components"],
+)
 def look_angles(
     r_target: Any, lat0: Any, lon0: Any, h0: Any, model: Ellipsoid = WGS84
 ) -> np.ndarray | sp.Matrix:
@@ -756,6 +772,11 @@ def _aer_components(east, north, up, ns) -> list:
     lon0=ANGLE,
     h0=LENGTH,
     model=ELLIPSOID,
+)
+@float_route(
+    "_absolute_from_aer",
+    inputs=["azimuth", "elevation", "slant_range", "lat0", "lon0", "h0"],
+    parameters=["model"],
 )
 def aer_to_ecef(
     azimuth: Any,

@@ -870,6 +870,32 @@ def accepts(*, symbolic: bool | str = True, **kinds: Kind) -> Callable:
     return decorate
 
 
+def _fast_lane(function: Callable, kinds: dict[str, Kind], arguments: str) -> str:
+    """The body of the wrapper's fast lane: the function itself, or, for a function with a
+    :class:`~mecvoo._fast_kernels.FloatRoute`, its kernel's compiled scalar form once the
+    route knows it (a new float64 array of the kernel's outputs), else the function."""
+    route = getattr(function, "__mecvoo_float_route__", None)
+    if route is None:
+        return f"        return _function({arguments})"
+    inputs = []
+    for name in route.inputs:
+        kind = kinds[name]
+        count = getattr(kind, "count", None)
+        inputs += [f"{name}[{i}]" for i in range(count)] if count else [name]
+    variable = route.variable(list(kinds))
+    same = "".join(f" and _k[{2 + i}] is {name}" for i, name in enumerate(variable))
+    return (
+        f"        _k = _route.known\n"
+        f"        if _k is not None{same}:\n"
+        f"            _out = _empty(_k[1])\n"
+        f"            _k[0]({', '.join(inputs)}, _out)\n"
+        f"            return _out\n"
+        f"        _result = _function({arguments})\n"
+        f"        _route.learn({len(inputs)}{''.join(', ' + name for name in variable)})\n"
+        f"        return _result"
+    )
+
+
 def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> Callable:
     signature = inspect.signature(function)
     parameters = list(signature.parameters.values())
@@ -932,7 +958,9 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
     arguments = ", ".join(names[:positional] + [f"{n}={n}" for n in names[positional:]])
     flags = " | ".join(f"f{i}" for i in range(len(names))) or "0"
     if lane:  # every argument a finite float in its domain, or its default: nothing to do
-        body.insert(0, f"    if {' and '.join(lane)}:\n        return _function({arguments})")
+        body.insert(0, f"    if {' and '.join(lane)}:\n" + _fast_lane(function, kinds, arguments))
+        scope["_route"] = getattr(function, "__mecvoo_float_route__", None)
+        scope["_empty"] = np.empty
     source = (
         f"def {function.__name__}({', '.join(header)}):\n"
         + "\n".join(body)
