@@ -50,6 +50,7 @@ from typing import Any
 import numpy as np
 
 import mecvoo
+from mecvoo import rotations
 from mecvoo.dynamics import RigidBodyModel, rigid_body, simulate
 
 try:
@@ -81,6 +82,9 @@ FLIGHT_S = 60.0
 TOL_FORCES = 1e-12  # njit vs numpy force function, relative to each component's largest value
 TOL_ENGINES = 1e-9  # numba vs numpy trajectory, relative to each state's largest value
 TOL_BATCH = 1e-12  # batch body k vs the single run of body k, same scale
+#: quaternion vs Euler-angle attitude, the same flights: RK4 truncates the two state sets
+#: differently (measured 2e-10 after 60 s); relative to each state's largest value
+TOL_ATTITUDES = 1e-8
 TOL_ENERGY = 1e-9  # torque-free, gravity-free kinetic energy drift, relative
 #: A flight is "bounded" if it stays finite and within these limits over the whole run.
 SPEED_RANGE = (25.0, 100.0)  # m/s
@@ -97,7 +101,7 @@ JSBSIM_ISSUE_B747 = 78_000  # steps/s quoted in the issue for JSBSim's B747 on t
 JSBSIM_AIRCRAFT = (("B747", 20_000.0, 250.0), ("c172x", 5_000.0, 97.0))
 
 
-def make_forces(elevator: float, thrust: float, xp: Any = np) -> Callable:
+def make_forces(elevator: float, thrust: float, xp: Any = np, rates: int = 9) -> Callable:
     """The aircraft's force model ``forces(t, state, parameters) -> (X, Y, Z, L, M, N)``.
 
     Only numpy functions that numba also compiles are used, so the same function is the numpy
@@ -105,7 +109,8 @@ def make_forces(elevator: float, thrust: float, xp: Any = np) -> Callable:
     ``numba.njit``, the numba engine's (one body). ``elevator`` [rad] and ``thrust`` [N] are
     constants of the closure (numba freezes them at compile time). With ``xp=SYMPY`` it
     returns the six sympy expressions of a symbolic state: the same model written into the
-    equations of motion (case 4b).
+    equations of motion (case 4b). ``rates`` is the index of p in the state: 9 for the
+    Euler-angle model, 10 for the quaternion model (case 4c).
 
     alpha = atan2(w, u), beta = asin(v / V); lift and drag act along -z and -x of the wind
     axes and are rotated to body axes (cos alpha = u / sqrt(u^2 + w^2) and the like, the same
@@ -114,7 +119,7 @@ def make_forces(elevator: float, thrust: float, xp: Any = np) -> Callable:
 
     def forces(t, state, parameters):
         u, v, w = state[3], state[4], state[5]
-        p, q, r = state[9], state[10], state[11]
+        p, q, r = state[rates], state[rates + 1], state[rates + 2]
         speed_xz = xp.sqrt(u * u + w * w)
         speed = xp.sqrt(u * u + v * v + w * w)
         alpha = xp.arctan2(w, u)
@@ -974,6 +979,64 @@ def main(argv: list[str] | None = None) -> int:
           f"{ratio:.2f}x one aircraft's rate ({symbolic_check.status})")  # fmt: skip
     print()
 
+    # 4c. the same aircraft with quaternion attitude: no trigonometry in the equations
+    quaternion = rigid_body("quaternion")
+    forces_q = numba.njit(make_forces(elevator, thrust, rates=10))
+
+    def as_quaternion(states: np.ndarray) -> np.ndarray:
+        """States (12, ...) with attitude (psi, theta, phi) as (13, ...) with q0..q3."""
+        q = rotations.quat_from_euler(states[6:9], "zyx")
+        return np.concatenate([states[:6], np.asarray(q), states[9:]])
+
+    start_q, batch_q = as_quaternion(start), as_quaternion(batch_states)
+    simulate(quaternion, start_q, DT, AIRCRAFT, forces_q, dt=DT, engine="numba")  # the JIT
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        single_q_s, _ = best_of(
+            lambda: simulate(
+                quaternion, start_q, FLIGHT_S, AIRCRAFT, forces_q, dt=DT, engine="numba"
+            ),
+            repeats,
+        )
+    finally:
+        numba.set_num_threads(threads)
+    simulate(quaternion, batch_q, DT, batch_params, forces_q, dt=DT, engine="numba")  # the JIT
+    batch_q_s, batch_q_run = best_of(
+        lambda: simulate(
+            quaternion,
+            batch_q,
+            batch_steps * DT,
+            batch_params,
+            forces_q,
+            dt=DT,
+            engine="numba",
+            output_every=batch_steps,
+        ),
+        batch_repeats,
+    )
+    quaternion_rate = n * batch_steps / batch_q_s
+    single_q_rate = steps / single_q_s
+    final_q = batch_q_run.states[:, -1]
+    euler_of_q = np.asarray(rotations.euler_from_quat(final_q[6:10], "zyx"))
+    same_flight = np.concatenate([final_q[:6], euler_of_q, final_q[10:]])
+    quaternion_check = Check(
+        "batch: quaternion vs Euler-angle attitude, same flights",
+        relative_difference(same_flight, batch.states[:, -1]),
+        TOL_ATTITUDES,
+        "final states (attitude as Euler angles), max |diff| / max |state| per state: RK4 "
+        "truncation of two sets of states",
+    )
+    checks.append(quaternion_check)
+    print(f"4c. The same {n:,} aircraft, quaternion attitude (13 states; the equations of")
+    ratio_q = quaternion_rate / single_q_rate
+    print(
+        f"  motion have no trigonometric call): {quaternion_rate:,.0f} body-steps/s; one "
+        f"aircraft {single_q_rate:,.0f} steps/s\n  on one thread: {ratio_q:.2f}x"
+        f" ({quaternion_check.status})"
+    )
+    print()
+
     # 5. torque-free, gravity-free tumbling: kinetic energy is conserved
     free = {**AIRCRAFT, "Ixy": -40.0, "Ixz": 120.0, "Iyz": 25.0, "g": 0.0}
     spin = np.array([0.0, 0.0, -ALTITUDE, 50.0, 3.0, 2.0, 0.1, 0.05, 0.02, 0.1, 0.05, 1.0])
@@ -1054,6 +1117,22 @@ def main(argv: list[str] | None = None) -> int:
             f"{symbolic_rate * one_thread_s / steps:.2f}x",
             ">= 5x",
             symbolic_rate * one_thread_s / steps >= BATCH_PER_SINGLE_TARGET,
+        )
+    )
+    print(
+        target_line(
+            f"{n:,} aircraft, quaternion attitude",
+            f"{quaternion_rate:,.0f}",
+            ">= 10,000,000/s",
+            quaternion_rate >= BATCH_TARGET,
+        )
+    )
+    print(
+        target_line(
+            "  ... / one aircraft's (quaternion) on one thread",
+            f"{quaternion_rate / single_q_rate:.2f}x",
+            ">= 5x",
+            quaternion_rate / single_q_rate >= BATCH_PER_SINGLE_TARGET,
         )
     )
     if n != 10_000 or batch_steps != steps:

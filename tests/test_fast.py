@@ -256,6 +256,31 @@ def test_a_straight_line_force_function_is_written_into_the_program():
     assert inputs[5] == "30.0 * sin(t) - 40.0 * r"
 
 
+def rate_damper(rates):
+    """A force function whose state indices are numbers of its closure (the rates of the
+    Euler-angle model are states 9 to 11, of the quaternion model 10 to 12)."""
+
+    def damper(t, state, parameters):
+        return np.array([0.0, 0.0, 0.0, -50.0 * state[rates], -60.0 * state[rates + 1],
+                         -40.0 * state[2 * rates - rates + 2]])  # fmt: skip
+
+    return damper
+
+
+def test_state_indices_from_the_closure_are_written_into_the_program():
+    euler, quaternion = rigid_body("euler").compile(), rigid_body("quaternion").compile()
+    _, inputs = _fast._force_program(numba.njit(rate_damper(9)), euler)
+    assert list(inputs[3:]) == ["-50.0 * p", "-60.0 * q", "-40.0 * r"]
+    _, inputs = _fast._force_program(numba.njit(rate_damper(10)), quaternion)
+    assert list(inputs[3:]) == ["-50.0 * p", "-60.0 * q", "-40.0 * r"]
+
+    @numba.njit
+    def divided(t, state, parameters):  # an index that is a division: called as it is
+        return np.array([0.0, 0.0, 0.0, -50.0 * state[18 // 2], 0.0, 0.0])
+
+    assert _fast._force_program(divided, euler) is None
+
+
 def test_a_force_function_with_a_branch_is_called_as_it_is():
     @numba.njit
     def branching(t, state, parameters):

@@ -553,15 +553,20 @@ class _Straight(ast.NodeTransformer):
         return ast.Constant(number)  # a number of the closure or the module, frozen as numba does
 
     def visit_Subscript(self, node: ast.Subscript) -> ast.AST:
-        index = node.slice
-        if not (isinstance(node.value, ast.Name) and isinstance(index, ast.Constant)
-                and type(index.value) is int and index.value >= 0):  # fmt: skip
+        if not isinstance(node.value, ast.Name):
             raise _NotStraight
-        if node.value.id == self.state and index.value < self.n:
-            return ast.Name(self.arguments[index.value], ast.Load())
+        # an index of integers, which may be numbers of the closure (``state[RATES + 1]``)
+        index = ast.fix_missing_locations(ast.Expression(self.visit(node.slice)))
+        if any(isinstance(n, (ast.Pow, ast.Div)) for n in ast.walk(index)):
+            raise _NotStraight
+        index = eval(compile(index, "<index>", "eval"), {"__builtins__": {}})
+        if type(index) is not int or index < 0:
+            raise _NotStraight
+        if node.value.id == self.state and index < self.n:
+            return ast.Name(self.arguments[index], ast.Load())
         offset = self.n + self.n_inputs
-        if node.value.id == self.parameters and offset + index.value < len(self.arguments):
-            return ast.Name(self.arguments[offset + index.value], ast.Load())
+        if node.value.id == self.parameters and offset + index < len(self.arguments):
+            return ast.Name(self.arguments[offset + index], ast.Load())
         raise _NotStraight
 
     def visit_Call(self, node: ast.Call) -> ast.AST:
