@@ -48,7 +48,6 @@ import inspect
 import math
 import os
 import platform
-import re
 import sys
 import textwrap
 from functools import cache, lru_cache
@@ -729,10 +728,9 @@ def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: t
     vector and needs no run-time alias checks. Each RK4 stage has its own copy of the
     right-hand side, whose last loop stores the stage's derivative ``k`` where the stage needs
     it: stages 1 to 3 keep ``K1 K2 K3`` and write the next stage state ``X = S + c dt k``;
-    stage 4 writes ``S + (dt/6)(K1 + 2 (K2 + K3) + k)`` into ``S``, which the first stage of
-    the next step reads as its state. These are the expressions of the textbook loop, in its
-    order, so the results are the same bits; the copies of ``k`` and ``X`` between stages are
-    gone.
+    stage 4 writes ``S + (dt/6)(K1 + 2 (K2 + K3) + k)`` into ``S`` and ``X``. These are the
+    expressions of the textbook loop, in its order, so the results are the same bits; the
+    copies of ``k`` and ``X`` between stages are gone.
     """
     n = compiled.n_states
     n_inputs = len(compiled.model.inputs)
@@ -758,41 +756,32 @@ def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: t
         1: [f"{K1} = v_k{{i}}", f"{X} = {S} + 0.5 * dt * v_k{{i}}"],
         2: [f"{K2} = v_k{{i}}", f"{X} = {S} + 0.5 * dt * v_k{{i}}"],
         3: [f"{K3} = v_k{{i}}", f"{X} = {S} + dt * v_k{{i}}"],
-        4: [f"{S} = {S} + (dt / 6.0) * ({K1} + 2.0 * ({K2} + {K3}) + v_k{{i}})"],
+        4: [f"v_s{{i}} = {S} + (dt / 6.0) * ({K1} + 2.0 * ({K2} + {K3}) + v_k{{i}})",
+            f"{S} = v_s{{i}}", f"{X} = v_s{{i}}"],
     }  # fmt: skip
-    # the first stage's state is S itself: its copy of the right-hand side reads the S rows
-    constants |= {f"STATE_{i}": (start["S"] + i) * BLOCK for i in range(n)}
-    first_stage = re.compile(r"\bARG_(\d+)\b")
     source = setup
     for number, lines in stores.items():
         results = "\n".join(indent + line.format(i=i) for i in range(n) for line in lines)
-        copy = rhs.replace(indent + _RESULTS, results)
-        if number == 1:
-            copy = first_stage.sub(lambda m: f"STATE_{m[1]}" if int(m[1]) < n else m[0], copy)
-        source += f"\n\n\ndef rhs_block_{number}" + copy
-    stores_u = "\n".join(f"        {U.format(i=i)} = value[{i}]" for i in range(n_inputs))
-
-    def fill_inputs(state: str) -> str:
-        if inputs is None:
-            return "pass"
-        return f"""for j in range(count):
+        source += f"\n\n\ndef rhs_block_{number}" + rhs.replace(indent + _RESULTS, results)
+    if inputs is None:
+        fill_inputs = "pass"
+    else:
+        stores_u = "\n".join(f"        {U.format(i=i)} = value[{i}]" for i in range(n_inputs))
+        fill_inputs = f"""for j in range(count):
         for i in range({n}):
-            body_state[i] = {state.format(i="i")}
+            body_state[i] = {X.format(i="i")}
         value = inputs(t, body_state, body_parameters[j], data)
 {stores_u}"""
-
     stage_source = "".join(
         f"""
 
 def stage_{number}(w, t, dt, data, body_state, body_parameters, count, lanes):
-    {fill_inputs(S if number == 1 else X)}
+    {fill_inputs}
     rhs_block_{number}(w, lanes, t, dt)
 """
         for number in stores
     )
-    loop_source = (
-        stage_source
-        + f"""
+    loop_source = stage_source + f"""
 
 def fly_block(x0, params, data, t0, dt, steps, every, history, first, lanes):
     count = min(lanes, x0.shape[1] - first)
@@ -803,6 +792,7 @@ def fly_block(x0, params, data, t0, dt, steps, every, history, first, lanes):
         body = first + min(j, count - 1)  # pad the last block with its last body
         for i in range({n}):
             {S.format(i="i")} = x0[i, body]
+            {X.format(i="i")} = x0[i, body]
         for i in range({n_parameters}):
             {P.format(i="i")} = params[i, body]
             body_parameters[j, i] = params[i, body]
@@ -826,7 +816,6 @@ def run(x0, params, data, t0, dt, steps, every, history, lanes):
     for block in prange((x0.shape[1] + lanes - 1) // lanes):
         fly_block(x0, params, data, t0, dt, steps, every, history, block * lanes, lanes)
 """
-    )
     label = f"<mecvoo block rk4 loop for {compiled.model.name}>"
     if inputs is None and cache:
         cached = _cached_loop(source + loop_source, names, constants)
