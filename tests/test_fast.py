@@ -137,13 +137,12 @@ def test_the_generated_loop_calls_the_avx2_vector_functions():
     states = rigid_states(64)
     params = np.repeat(RIGID[:, None], 64, axis=1)
     loop(states, params, np.zeros(1), 0.0, 0.01, 1, 1, np.empty((12, 2, 64)), _fast.BLOCK)
+    rhs = loop.py_func.__globals__["rhs_block"]
+    assembly = rhs.inspect_asm(rhs.signatures[0])
     letter, lanes = _fast._libmvec()
-    for stage in range(1, 5):  # each RK4 stage has its copy of the right-hand side
-        rhs = loop.py_func.__globals__[f"rhs_block_{stage}"]
-        assembly = rhs.inspect_asm(rhs.signatures[0])
-        assert {f"_ZGV{letter}N{lanes}v_sin", f"_ZGV{letter}N{lanes}v_cos"} <= set(
-            re.findall(r"_ZGV\w+", assembly)
-        )
+    assert {f"_ZGV{letter}N{lanes}v_sin", f"_ZGV{letter}N{lanes}v_cos"} <= set(
+        re.findall(r"_ZGV\w+", assembly)
+    )
 
 
 ULP_CASES = {

@@ -666,7 +666,7 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
     lines = ["def setup_block(w, lanes):", "    pass"]
     for k, (kind, items) in enumerate(segments):
         if k == 1:
-            lines.append("\n\ndef rhs_block_STAGE(w, lanes, v_t, dt):")
+            lines.append("\n\ndef rhs_block(w, lanes, v_t):")
         if kind == "plain":
             needed = set().union(*(used(value) for _, value in items))
             local = {name for name, _ in items if isinstance(name, str)}
@@ -674,11 +674,9 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
             for name, value in items:
                 if isinstance(name, str):
                     body.append(f"v_{name} = {code(value)}")
-                else:  # the index of a result, stored by the stage (see _block_loop)
-                    body.append(f"v_k{name} = {code(value)}")
+                else:  # the index of a result
+                    body.append(f"w[{_offset('out', name)} + j] = {code(value)}")
             body += [store(name) for name, _ in items if name in local and name in rows]
-            if any(not isinstance(name, str) for name, _ in items):
-                body.append(_RESULTS)
             lines += loop(body)
         else:
             ((name, value, chain),) = items
@@ -707,10 +705,6 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
     return "\n".join(lines) + "\n", len(rows), program.names
 
 
-#: where the results of the right-hand side are stored, by each RK4 stage's own code
-_RESULTS = "#RESULTS"
-
-
 def _offset(region: str, row: int) -> str:
     """A workspace row's first element, as a name the loop's source binds to a constant."""
     return f"{region.upper()}_{row}"
@@ -723,65 +717,49 @@ def _block_loop(compiled, inputs, vector: bool, cache: bool = True, exponents: t
 
     The workspace of a block is one array of rows of ``BLOCK`` values: the state ``S``, the
     right-hand side's arguments ``ARG`` (the stage state ``X``, the inputs ``U`` and the
-    parameters ``P``), the stages ``K1 K2 K3`` and intermediate values ``TMP``. Every index is
-    a constant offset plus the body ``j``, so LLVM sees that rows never overlap within a
-    vector and needs no run-time alias checks. Each RK4 stage has its own copy of the
-    right-hand side, whose last loop stores the stage's derivative ``k`` where the stage needs
-    it: stages 1 to 3 keep ``K1 K2 K3`` and write the next stage state ``X = S + c dt k``;
-    stage 4 writes ``S + (dt/6)(K1 + 2 (K2 + K3) + k)`` into ``S`` and ``X``. These are the
-    expressions of the textbook loop, in its order, so the results are the same bits; the
-    copies of ``k`` and ``X`` between stages are gone.
+    parameters ``P``), its results ``OUT`` and intermediate values ``TMP``, and the stages
+    ``K1 K2 K3``. Every index is a constant offset plus the body ``j``, so LLVM sees that
+    rows never overlap within a vector and needs no run-time alias checks.
     """
     n = compiled.n_states
     n_inputs = len(compiled.model.inputs)
     n_parameters = len(compiled.model.parameters)
-    program, n_tmp, names = _block_program(compiled, vector, exponents, forces)
-    layout = {"S": n, "X": n, "U": n_inputs, "P": n_parameters, "K1": n, "K2": n, "K3": n,
-              "TMP": n_tmp}  # fmt: skip
+    source, n_tmp, names = _block_program(compiled, vector, exponents, forces)
+    layout = {"S": n, "X": n, "U": n_inputs, "P": n_parameters, "OUT": n, "K1": n, "K2": n,
+              "K3": n, "TMP": n_tmp}  # fmt: skip
     start, row = {}, 0
     for region, size in layout.items():
         start[region] = row
         row += size
     constants = {f"ARG_{i}": (start["X"] + i) * BLOCK for i in range(n + n_inputs + n_parameters)}
+    constants |= {f"OUT_{i}": (start["OUT"] + i) * BLOCK for i in range(n)}
     constants |= {f"TMP_{i}": (start["TMP"] + i) * BLOCK for i in range(n_tmp)}
     rows = row
+
+    def rows_loop(target: str, value: str) -> str:
+        body = "\n".join(
+            f"            {target.format(i=i)} = {value.format(i=i)}" for i in range(n)
+        )
+        return f"        for j in range(lanes):\n{body}"
 
     def region(name: str) -> str:
         return f"w[{start[name] * BLOCK} + {{i}} * {BLOCK} + j]"
 
-    S, X, K1, K2, K3, U, P = (region(r) for r in ("S", "X", "K1", "K2", "K3", "U", "P"))
-    setup, rhs = program.split("\n\n\ndef rhs_block_STAGE", 1)
-    indent = "        "  # of the right-hand side's loop bodies
-    stores = {
-        1: [f"{K1} = v_k{{i}}", f"{X} = {S} + 0.5 * dt * v_k{{i}}"],
-        2: [f"{K2} = v_k{{i}}", f"{X} = {S} + 0.5 * dt * v_k{{i}}"],
-        3: [f"{K3} = v_k{{i}}", f"{X} = {S} + dt * v_k{{i}}"],
-        4: [f"v_s{{i}} = {S} + (dt / 6.0) * ({K1} + 2.0 * ({K2} + {K3}) + v_k{{i}})",
-            f"{S} = v_s{{i}}", f"{X} = v_s{{i}}"],
-    }  # fmt: skip
-    source = setup
-    for number, lines in stores.items():
-        results = "\n".join(indent + line.format(i=i) for i in range(n) for line in lines)
-        source += f"\n\n\ndef rhs_block_{number}" + rhs.replace(indent + _RESULTS, results)
+    S, X, OUT, K1, K2, K3, U, P = (region(r) for r in ("S", "X", "OUT", "K1", "K2", "K3", "U", "P"))
     if inputs is None:
         fill_inputs = "pass"
     else:
-        stores_u = "\n".join(f"        {U.format(i=i)} = value[{i}]" for i in range(n_inputs))
+        stores = "\n".join(f"        {U.format(i=i)} = value[{i}]" for i in range(n_inputs))
         fill_inputs = f"""for j in range(count):
         for i in range({n}):
             body_state[i] = {X.format(i="i")}
         value = inputs(t, body_state, body_parameters[j], data)
-{stores_u}"""
-    stage_source = "".join(
-        f"""
-
-def stage_{number}(w, t, dt, data, body_state, body_parameters, count, lanes):
+{stores}"""
+    loop_source = f"""
+def stage(w, t, data, body_state, body_parameters, count, lanes):
     {fill_inputs}
-    rhs_block_{number}(w, lanes, t, dt)
-"""
-        for number in stores
-    )
-    loop_source = stage_source + f"""
+    rhs_block(w, lanes, t)
+
 
 def fly_block(x0, params, data, t0, dt, steps, every, history, first, lanes):
     count = min(lanes, x0.shape[1] - first)
@@ -792,7 +770,6 @@ def fly_block(x0, params, data, t0, dt, steps, every, history, first, lanes):
         body = first + min(j, count - 1)  # pad the last block with its last body
         for i in range({n}):
             {S.format(i="i")} = x0[i, body]
-            {X.format(i="i")} = x0[i, body]
         for i in range({n_parameters}):
             {P.format(i="i")} = params[i, body]
             body_parameters[j, i] = params[i, body]
@@ -802,10 +779,18 @@ def fly_block(x0, params, data, t0, dt, steps, every, history, first, lanes):
             history[i, 0, first + j] = {S.format(i="i")}
     for k in range(steps):
         t = t0 + k * dt
-        stage_1(w, t, dt, data, body_state, body_parameters, count, lanes)
-        stage_2(w, t + 0.5 * dt, dt, data, body_state, body_parameters, count, lanes)
-        stage_3(w, t + 0.5 * dt, dt, data, body_state, body_parameters, count, lanes)
-        stage_4(w, t + dt, dt, data, body_state, body_parameters, count, lanes)
+{rows_loop(X, S)}
+        stage(w, t, data, body_state, body_parameters, count, lanes)
+{rows_loop(K1, OUT)}
+{rows_loop(X, S + " + 0.5 * dt * " + K1)}
+        stage(w, t + 0.5 * dt, data, body_state, body_parameters, count, lanes)
+{rows_loop(K2, OUT)}
+{rows_loop(X, S + " + 0.5 * dt * " + K2)}
+        stage(w, t + 0.5 * dt, data, body_state, body_parameters, count, lanes)
+{rows_loop(K3, OUT)}
+{rows_loop(X, S + " + dt * " + K3)}
+        stage(w, t + dt, data, body_state, body_parameters, count, lanes)
+{rows_loop(S, S + " + (dt / 6.0) * (" + K1 + " + 2.0 * (" + K2 + " + " + K3 + ") + " + OUT + ")")}
         if (k + 1) % every == 0:
             for j in range(count):
                 for i in range({n}):
@@ -823,10 +808,10 @@ def run(x0, params, data, t0, dt, steps, every, history, lanes):
             return cached
     namespace = {"np": np, "prange": numba.prange, "inputs": inputs, **names, **constants}
     exec(compile(source, label, "exec"), namespace)
-    for name in ("setup_block", *(f"rhs_block_{number}" for number in stores)):
+    for name in ("setup_block", "rhs_block"):
         namespace[name] = numba.njit(namespace[name], error_model="numpy")
     exec(compile(loop_source, label, "exec"), namespace)
-    for name in (*(f"stage_{number}" for number in stores), "fly_block"):
+    for name in ("stage", "fly_block"):
         namespace[name] = numba.njit(namespace[name], error_model="numpy")
     return numba.njit(parallel=True, error_model="numpy")(namespace["run"])
 
@@ -842,8 +827,7 @@ def _cache_directory() -> Path | None:
     return directory if os.access(directory, os.W_OK) else None
 
 
-_BLOCK_FUNCTIONS = {"setup_block": "", **{f"rhs_block_{k}": "" for k in range(1, 5)},
-                    **{f"stage_{k}": "" for k in range(1, 5)}, "fly_block": "",
+_BLOCK_FUNCTIONS = {"setup_block": "", "rhs_block": "", "stage": "", "fly_block": "",
                     "run": "parallel=True, "}  # fmt: skip
 
 
