@@ -214,6 +214,21 @@ def test_a_float_makes_the_call_numeric():
     )
 
 
+def test_int_defaults_take_the_fast_lane_with_the_float_the_call_computes_with():
+    from mecvoo.stability import Cm_alpha_wing_tail
+
+    args = (0.3, 0.25, 4.9, 4.1, 0.6)  # h_cg, h_nwb, a_wb, a_t, V_H; eta = 1, deps = 0
+    assert {"_f5", "_f6"} <= set(Cm_alpha_wing_tail.__code__.co_names)  # the lane's floats
+    fast = Cm_alpha_wing_tail(*args)
+    assert type(fast) is float
+    assert fast == Cm_alpha_wing_tail(*args, 1.0, 0.0)
+    assert fast == Cm_alpha_wing_tail(*args, np.float64(1.0), 0)  # the normalising path
+    symbols = sp.symbols("h_cg h_nwb a_wb a_t V_H")
+    exact = Cm_alpha_wing_tail(*symbols)  # the defaults stay exact in a symbolic call
+    assert not exact.has(sp.Float)
+    assert exact.subs(dict(zip(symbols, args, strict=True))) == pytest.approx(fast, abs=1e-15)
+
+
 def test_exact_arguments_and_exact_models_stay_exact():
     r = geodetic_to_ecef(rad(-15), rad(-47), 0, Sphere(6378164))
     assert isinstance(r, sp.Matrix) and not r.has(sp.Float)

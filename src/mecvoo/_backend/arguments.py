@@ -23,7 +23,10 @@
    the numpy path (as a 0-d array), so the float fast path agrees with arrays.
 
 A call with finite Python floats inside their domains takes an inline fast path: a type test
-and a comparison per argument, then the function itself (a few tens of nanoseconds).
+and a comparison per argument, then the function itself (a few tens of nanoseconds). Defaults
+take it too; a Python int default (``eta=1``, kept exact for symbolic calls) is passed as the
+float the call computes with, when an argument without default is a float. A function with a
+:class:`~mecvoo._fast_kernels.FloatRoute` calls its kernel's compiled scalar form from there.
 """
 
 from __future__ import annotations
@@ -870,7 +873,9 @@ def accepts(*, symbolic: bool | str = True, **kinds: Kind) -> Callable:
     return decorate
 
 
-def _fast_lane(function: Callable, kinds: dict[str, Kind], arguments: str) -> str:
+def _fast_lane(
+    function: Callable, kinds: dict[str, Kind], arguments: str, values: dict[str, str]
+) -> str:
     """The body of the wrapper's fast lane: the function itself, or, for a function with a
     :class:`~mecvoo._fast_kernels.FloatRoute`, its kernel's compiled scalar form once the
     route knows it (a new float64 array of the kernel's outputs), else the function."""
@@ -881,7 +886,7 @@ def _fast_lane(function: Callable, kinds: dict[str, Kind], arguments: str) -> st
     for name in route.inputs:
         kind = kinds[name]
         count = getattr(kind, "count", None)
-        inputs += [f"{name}[{i}]" for i in range(count)] if count else [name]
+        inputs += [f"{name}[{i}]" for i in range(count)] if count else [values.get(name, name)]
     variable = route.variable(list(kinds))
     same = "".join(f" and _k[{2 + i}] is {name}" for i, name in enumerate(variable))
     return (
@@ -916,6 +921,10 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
     }
     header, body = [], []
     lane: list[str] | None = []  # the fast lane's tests (None: some argument always needs work)
+    #: the lane's value of a parameter whose default is a Python int: its float, which the call
+    #: computes with when another argument is a float (a float without default anchors the lane)
+    converted: dict[str, str] = {}
+    anchored = False
     keyword_only = False
     for i, parameter in enumerate(parameters):
         kind = kinds[parameter.name]
@@ -936,10 +945,15 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
             tests.append((f"{name} is _d{i}", f"{name} = _n{i}; f{i} = {default_flags}"))
             if not default_flags & ~FLOAT and scope[f"_n{i}"] is parameter.default:
                 passes.append(f"{name} is _d{i}")
+            elif default_flags == CONVERT and type(kind.numeric(scope[f"_n{i}"])) is float:
+                scope[f"_f{i}"] = kind.numeric(scope[f"_n{i}"])
+                passes.append(f"{name} is _d{i}")
+                converted[name] = f"(_f{i} if {name} is _d{i} else {name})"
         if kind.fast:
             tests.append((kind.fast.format(v=name), f"f{i} = {kind.fast_flags}"))
             if not kind.fast_flags & ~FLOAT:
                 passes.append(kind.fast.format(v=name))
+                anchored |= parameter.default is parameter.empty
         if not tests and kind.__class__.normalise is Kind.normalise:
             body.append(f"    f{i} = 0")
             continue
@@ -957,8 +971,19 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
     values = ", ".join(names)
     arguments = ", ".join(names[:positional] + [f"{n}={n}" for n in names[positional:]])
     flags = " | ".join(f"f{i}" for i in range(len(names))) or "0"
+    if converted and not anchored:  # all defaults: the call may be symbolic (exact ints)
+        lane = None
     if lane:  # every argument a finite float in its domain, or its default: nothing to do
-        body.insert(0, f"    if {' and '.join(lane)}:\n" + _fast_lane(function, kinds, arguments))
+        lane_values = [converted.get(n, n) for n in names]
+        lane_arguments = ", ".join(
+            lane_values[:positional]
+            + [
+                f"{n}={v}"
+                for n, v in zip(names[positional:], lane_values[positional:], strict=True)
+            ]
+        )
+        lane_code = _fast_lane(function, kinds, lane_arguments, converted)
+        body.insert(0, f"    if {' and '.join(lane)}:\n" + lane_code)
         scope["_route"] = getattr(function, "__mecvoo_float_route__", None)
         scope["_empty"] = np.empty
     source = (
