@@ -677,18 +677,31 @@ def routed(module):
 
 
 def route_arguments(function, lat, lon, h, r):
-    """Floats for each parameter of a routed function of mecvoo.earth, by parameter name."""
+    """Floats for each parameter of a routed function, by parameter name (defaults left)."""
     values = {"lat": lat, "lat0": lat, "lon": lon, "lon0": lon, "h": h, "h0": h}
     values |= {"azimuth": lon, "elevation": 0.3 * lat, "slant_range": abs(h) + 1.0}
-    names = [name for name in inspect.signature(function).parameters if name != "model"]
+    values["angles"] = (lon, 0.3 * lat, lat)
+    parameters = inspect.signature(function).parameters.values()
+    names = [p.name for p in parameters if p.default is p.empty]
     return [tuple(r) if name.startswith("r_") else values[name] for name in names]
 
 
-def test_the_earth_routes_cover_its_point_functions():
-    names = {function.__name__ for function in routed(earth)}
+def body_result(function, arguments, *defaults):
+    """The function's body on its arguments, normalised by their kinds as its wrapper does."""
+    kinds = function.__mecvoo_kinds__
+    names = list(inspect.signature(function).parameters)
+    given = [*arguments, *defaults]
+    given += [inspect.signature(function).parameters[n].default for n in names[len(given) :]]
+    values = [kinds[n].normalise(v, n)[0] for n, v in zip(names, given, strict=True)]
+    return function.__wrapped__(*values)
+
+
+def test_the_routes_cover_the_point_functions_and_matrices_of_floats():
+    names = {function.__name__ for function in routed(earth) + routed(rotations)}
     assert names == {
         "geodetic_to_ecef", "ecef_to_geodetic", "ecef_to_enu", "ecef_to_ned", "enu_to_ecef",
-        "ned_to_ecef", "look_angles", "aer_to_ecef",
+        "ned_to_ecef", "look_angles", "aer_to_ecef", "C_enu_from_ecef", "C_ned_from_ecef",
+        "dcm_from_euler", "quat_from_euler",
     }  # fmt: skip
 
 
@@ -696,28 +709,32 @@ def test_the_earth_routes_cover_its_point_functions():
 @given(latitudes, angles, st.floats(-1e4, 4e7), st.tuples(finite, finite, finite))
 def test_float_routes_call_the_kernel_the_body_calls(float_counts, lat, lon, h, r):
     """Each routed function, on floats, once its kernel is compiled: the wrapper's route is
-    taken (it learnt the compiled form) and returns the body's result bit for bit, so the route
-    names the body's kernel, inputs in the body's order and its parameters; another model goes
-    through the body, and forgetting the compiled forms forgets the routes."""
+    taken (it learnt the compiled form) and returns the body's result bit for bit and in its
+    shape, so the route names the body's kernel, inputs in the body's order and its
+    parameters; another model or sequence goes through the body, and forgetting the compiled
+    forms forgets the routes."""
     float_counts(1)
-    for function in routed(earth):
+    for function in routed(earth) + routed(rotations):
         route = function.__mecvoo_float_route__
         arguments = route_arguments(function, lat, lon, h, r)
         function(*arguments)  # compiles the kernel's scalar form
         routed_result = function(*arguments)  # learns it
         assert route.known is not None, function.__name__
-        assert route.known[2] is WGS84
+        if "model" in route.parameters:
+            assert route.known[2] is WGS84
         again = function(*arguments)  # through the route
-        body = function.__wrapped__(*arguments)
-        assert again.dtype == np.float64 and again.shape == (3,)
+        body = body_result(function, arguments)
+        assert again.dtype == np.float64 and again.shape == body.shape
         np.testing.assert_array_equal(again, body, err_msg=function.__name__)
         np.testing.assert_array_equal(routed_result, body, err_msg=function.__name__)
-        sphere = earth.Sphere(6371e3)
-        np.testing.assert_array_equal(
-            function(*arguments, sphere), function.__wrapped__(*arguments, sphere)
-        )
+        if route.parameters:  # another model or sequence: the body
+            other = earth.Sphere(6371e3) if "model" in route.parameters else "xyz"
+            np.testing.assert_array_equal(
+                function(*arguments, other), body_result(function, arguments, other)
+            )
     _fast_kernels.forget_float_kernels()
-    assert all(function.__mecvoo_float_route__.known is None for function in routed(earth))
+    everything = routed(earth) + routed(rotations)
+    assert all(function.__mecvoo_float_route__.known is None for function in everything)
 
 
 def geodetic_cases(lat, lon, h, r):

@@ -931,11 +931,16 @@ class FloatRoute:
     parameters (variable) or of a module-level object (constant, e.g. a finishing kernel).
     """
 
-    __slots__ = ("constants", "inputs", "kernel", "known", "module", "name", "parameters")
+    __slots__ = (
+        "constants", "inputs", "kernel", "known", "module", "name", "parameters", "shape",
+    )  # fmt: skip
 
-    def __init__(self, kernel: str, inputs: Sequence[str], parameters: Sequence[str]) -> None:
+    def __init__(
+        self, kernel: str, inputs: Sequence[str], parameters: Sequence[str], shape: tuple = ()
+    ) -> None:
         self.name = kernel
         self.inputs, self.parameters = tuple(inputs), tuple(parameters)
+        self.shape = tuple(shape)  # of the result (the kernel's outputs reshaped), () if flat
         self.kernel = self.constants = self.module = None
         self.known: tuple | None = None
         _ROUTES.append(self)
@@ -966,7 +971,9 @@ class FloatRoute:
 _ROUTES: list[FloatRoute] = []
 
 
-def float_route(kernel: str, inputs: Sequence[str], parameters: Sequence[str] = ()) -> Callable:
+def float_route(
+    kernel: str, inputs: Sequence[str], parameters: Sequence[str] = (), shape: tuple = ()
+) -> Callable:
     """Declare a public function's :class:`FloatRoute` (apply it under ``accepts``)::
 
         @accepts(r_ecef=POSITION, model=ELLIPSOID)
@@ -974,12 +981,13 @@ def float_route(kernel: str, inputs: Sequence[str], parameters: Sequence[str] = 
         def ecef_to_geodetic(r_ecef, model=WGS84): ...
 
     The kernel and constant parameters are looked up by name in the function's module at the
-    first call (they may be defined after it). The route must say what the body does: the
+    first call (they may be defined after it). ``shape`` reshapes the outputs, e.g. ``(3, 3)``
+    for a matrix computed by ``blockwise_matrix``. The route must say what the body does: the
     tests compare every routed function with its body on the compiled path.
     """
 
     def declare(function: Callable) -> Callable:
-        route = FloatRoute(kernel, inputs, parameters)
+        route = FloatRoute(kernel, inputs, parameters, shape)
         route.module = function.__module__
         function.__mecvoo_float_route__ = route
         return function

@@ -394,6 +394,7 @@ def _ecef_from_enu_components(east, north, up, trig):
 
 
 @accepts(lat=LATITUDE, lon=ANGLE)
+@float_route("_enu_from_ecef_entries", inputs=["lat", "lon"], shape=(3, 3))
 def C_enu_from_ecef(lat: Any, lon: Any) -> np.ndarray | sp.Matrix:
     """DCM from ECEF to the local east-north-up frame at (lat, lon)::
 
@@ -426,6 +427,7 @@ def _enu_from_ecef_entries(lat, lon, ns) -> list:
 
 
 @accepts(lat=LATITUDE, lon=ANGLE)
+@float_route("_ned_from_ecef_entries", inputs=["lat", "lon"], shape=(3, 3))
 def C_ned_from_ecef(lat: Any, lon: Any) -> np.ndarray | sp.Matrix:
     """DCM from ECEF to the local north-east-down frame at (lat, lon)::
 

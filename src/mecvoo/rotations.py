@@ -59,6 +59,7 @@ from mecvoo._backend import (
     matrix_entries,
     namespace,
 )
+from mecvoo._fast_kernels import float_route
 
 if TYPE_CHECKING:
     import numpy as np
@@ -253,6 +254,7 @@ def _canonical_entries(order: _Sequence, entries) -> list[list[Any]]:
 
 
 @accepts(angles=EULER_ANGLES, seq=SEQUENCE)
+@float_route("_dcm_entries_from_euler", inputs=["angles"], parameters=["seq"], shape=(3, 3))
 def dcm_from_euler(angles: Any, seq: str = "zyx") -> np.ndarray | sp.Matrix:
     """Direction cosine matrix of a body-fixed Euler sequence.
 
@@ -384,6 +386,7 @@ def _rescaled(parts, ns):
 
 
 @accepts(angles=EULER_ANGLES, seq=SEQUENCE)
+@float_route("_quat_from_euler_parts", inputs=["angles"], parameters=["seq"])
 def quat_from_euler(angles: Any, seq: str = "zyx") -> np.ndarray | sp.Matrix:
     """Quaternion (scalar first) of a body-fixed Euler sequence.
 

@@ -887,16 +887,17 @@ def _fast_lane(
         kind = kinds[name]
         count = getattr(kind, "count", None)
         inputs += [f"{name}[{i}]" for i in range(count)] if count else [values.get(name, name)]
-    variable = route.variable(list(kinds))
-    same = "".join(f" and _k[{2 + i}] is {name}" for i, name in enumerate(variable))
+    variable = [values.get(name, name) for name in route.variable(list(kinds))]
+    same = "".join(f" and _k[{2 + i}] is {value}" for i, value in enumerate(variable))
+    shaped = f".reshape({route.shape})" if route.shape else ""
     return (
         f"        _k = _route.known\n"
         f"        if _k is not None{same}:\n"
         f"            _out = _empty(_k[1])\n"
         f"            _k[0]({', '.join(inputs)}, _out)\n"
-        f"            return _out\n"
+        f"            return _out{shaped}\n"
         f"        _result = _function({arguments})\n"
-        f"        _route.learn({len(inputs)}{''.join(', ' + name for name in variable)})\n"
+        f"        _route.learn({len(inputs)}{''.join(', ' + value for value in variable)})\n"
         f"        return _result"
     )
 
@@ -921,9 +922,11 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
     }
     header, body = [], []
     lane: list[str] | None = []  # the fast lane's tests (None: some argument always needs work)
-    #: the lane's value of a parameter whose default is a Python int: its float, which the call
-    #: computes with when another argument is a float (a float without default anchors the lane)
+    #: the lane's value of a parameter whose default is normalised to another object: that
+    #: object, or for a Python int the float the call computes with when another argument is
+    #: a float (a float without default anchors the lane)
     converted: dict[str, str] = {}
+    integers = False  # some default is a Python int
     anchored = False
     keyword_only = False
     for i, parameter in enumerate(parameters):
@@ -945,10 +948,14 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
             tests.append((f"{name} is _d{i}", f"{name} = _n{i}; f{i} = {default_flags}"))
             if not default_flags & ~FLOAT and scope[f"_n{i}"] is parameter.default:
                 passes.append(f"{name} is _d{i}")
+            elif not default_flags:  # normalised to another object (a sequence's "zyx")
+                passes.append(f"{name} is _d{i}")
+                converted[name] = f"(_n{i} if {name} is _d{i} else {name})"
             elif default_flags == CONVERT and type(kind.numeric(scope[f"_n{i}"])) is float:
                 scope[f"_f{i}"] = kind.numeric(scope[f"_n{i}"])
                 passes.append(f"{name} is _d{i}")
                 converted[name] = f"(_f{i} if {name} is _d{i} else {name})"
+                integers = True
         if kind.fast:
             tests.append((kind.fast.format(v=name), f"f{i} = {kind.fast_flags}"))
             if not kind.fast_flags & ~FLOAT:
@@ -971,7 +978,7 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
     values = ", ".join(names)
     arguments = ", ".join(names[:positional] + [f"{n}={n}" for n in names[positional:]])
     flags = " | ".join(f"f{i}" for i in range(len(names))) or "0"
-    if converted and not anchored:  # all defaults: the call may be symbolic (exact ints)
+    if integers and not anchored:  # all defaults: the call may be symbolic (exact ints)
         lane = None
     if lane:  # every argument a finite float in its domain, or its default: nothing to do
         lane_values = [converted.get(n, n) for n in names]
