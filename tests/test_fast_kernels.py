@@ -681,6 +681,7 @@ def route_arguments(function, lat, lon, h, r):
     values = {"lat": lat, "lat0": lat, "lon": lon, "lon0": lon, "h": h, "h0": h}
     values |= {"azimuth": lon, "elevation": 0.3 * lat, "slant_range": abs(h) + 1.0}
     values["angles"] = (lon, 0.3 * lat, lat)
+    values["q"] = (1.0 + abs(lat), 0.3 * lon, -0.2 * lat, 0.1 * lon)  # not all zero
     parameters = inspect.signature(function).parameters.values()
     names = [p.name for p in parameters if p.default is p.empty]
     return [tuple(r) if name.startswith("r_") else values[name] for name in names]
@@ -701,7 +702,7 @@ def test_the_routes_cover_the_point_functions_and_matrices_of_floats():
     assert names == {
         "geodetic_to_ecef", "ecef_to_geodetic", "ecef_to_enu", "ecef_to_ned", "enu_to_ecef",
         "ned_to_ecef", "look_angles", "aer_to_ecef", "C_enu_from_ecef", "C_ned_from_ecef",
-        "dcm_from_euler", "quat_from_euler",
+        "dcm_from_euler", "quat_from_euler", "dcm_from_quat", "euler_from_quat",
     }  # fmt: skip
 
 

@@ -439,6 +439,7 @@ def _wrap(angle, ns):
 
 
 @accepts(q=QUATERNION, seq=SEQUENCE)
+@float_route("_euler_from_quat_kernel", inputs=["q"], parameters=["seq"])
 def euler_from_quat(q: Any, seq: str = "zyx") -> np.ndarray | sp.Matrix:
     """Euler angles of a quaternion (scalar first): the inverse of :func:`quat_from_euler`.
 
@@ -555,6 +556,7 @@ def _quat_from_entries(entries, ns) -> list:
 
 
 @accepts(q=QUATERNION)
+@float_route("_dcm_entries_from_quat", inputs=["q"], shape=(3, 3))
 def dcm_from_quat(q: Any) -> np.ndarray | sp.Matrix:
     """Direction cosine matrix (passive) of a quaternion (scalar first).
 

@@ -416,7 +416,7 @@ class Components(Kind):
         self.element = element
         self.nonzero = nonzero
         self.example = example if example is not None else tuple(0.5 + i for i in range(count))
-        if element.unbounded and not nonzero:  # a tuple of finite floats needs no work
+        if element.unbounded:  # a tuple of finite floats (not all zero) needs no work
             items = [f"{{v}}[{i}]" for i in range(count)]
             total = " + ".join(items)
             self.fast = (
@@ -424,6 +424,8 @@ class Components(Kind):
                 + " and ".join(f"type({item}) is float" for item in items)
                 + f" and (_total := {total}) - _total == 0.0"
             )
+            if nonzero:
+                self.fast += f" and ({' or '.join(items)})"
             self.fast_flags = FLOAT
 
     def normalise(self, value: Any, name: str) -> tuple[Any, int]:
