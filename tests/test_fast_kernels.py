@@ -715,7 +715,8 @@ def test_float_routes_call_the_kernel_the_body_calls(float_counts, lat, lon, h, 
     parameters; another model or sequence goes through the body, and forgetting the compiled
     forms forgets the routes."""
     float_counts(1)
-    for function in routed(earth) + routed(rotations):
+    everything = routed(earth) + routed(rotations)
+    for function in everything:
         route = function.__mecvoo_float_route__
         arguments = route_arguments(function, lat, lon, h, r)
         function(*arguments)  # compiles the kernel's scalar form
@@ -734,7 +735,6 @@ def test_float_routes_call_the_kernel_the_body_calls(float_counts, lat, lon, h, 
                 function(*arguments, other), body_result(function, arguments, other)
             )
     _fast_kernels.forget_float_kernels()
-    everything = routed(earth) + routed(rotations)
     assert all(function.__mecvoo_float_route__.known is None for function in everything)
 
 

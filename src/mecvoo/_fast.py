@@ -554,9 +554,10 @@ class _Straight(ast.NodeTransformer):
     def visit_Subscript(self, node: ast.Subscript) -> ast.AST:
         if not isinstance(node.value, ast.Name):
             raise _NotStraight
-        # an index of integers, which may be numbers of the closure (``state[RATES + 1]``)
+        # an index of integers, which may be numbers of the closure (``state[RATES + 1]``); no
+        # power (an integer that could take long to compute; a division is a float, refused below)
         index = ast.fix_missing_locations(ast.Expression(self.visit(node.slice)))
-        if any(isinstance(n, (ast.Pow, ast.Div)) for n in ast.walk(index)):
+        if any(isinstance(n, ast.Pow) for n in ast.walk(index)):
             raise _NotStraight
         index = eval(compile(index, "<index>", "eval"), {"__builtins__": {}})
         if type(index) is not int or index < 0:

@@ -875,20 +875,17 @@ def accepts(*, symbolic: bool | str = True, **kinds: Kind) -> Callable:
     return decorate
 
 
-def _fast_lane(
-    function: Callable, kinds: dict[str, Kind], arguments: str, values: dict[str, str]
-) -> str:
+def _fast_lane(route, kinds: dict[str, Kind], arguments: str, values: dict[str, str]) -> str:
     """The body of the wrapper's fast lane: the function itself, or, for a function with a
-    :class:`~mecvoo._fast_kernels.FloatRoute`, its kernel's compiled scalar form once the
-    route knows it (a new float64 array of the kernel's outputs), else the function."""
-    route = getattr(function, "__mecvoo_float_route__", None)
+    :class:`~mecvoo._fast_kernels.FloatRoute` ``route``, its kernel's compiled scalar form once
+    the route knows it (a new float64 array of the kernel's outputs), else the function.
+    ``values``: the lane's expression of a parameter, where it is not the parameter itself."""
     if route is None:
         return f"        return _function({arguments})"
     inputs = []
     for name in route.inputs:
-        kind = kinds[name]
-        count = getattr(kind, "count", None)
-        inputs += [f"{name}[{i}]" for i in range(count)] if count else [values.get(name, name)]
+        value, count = values.get(name, name), getattr(kinds[name], "count", None)
+        inputs += [f"{value}[{i}]" for i in range(count)] if count else [value]
     variable = [values.get(name, name) for name in route.variable(list(kinds))]
     same = "".join(f" and _k[{2 + i}] is {value}" for i, value in enumerate(variable))
     shaped = f".reshape({route.shape})" if route.shape else ""
@@ -991,10 +988,10 @@ def _wrap(function: Callable, kinds: dict[str, Kind], symbolic: bool | str) -> C
                 for n, v in zip(names[positional:], lane_values[positional:], strict=True)
             ]
         )
-        lane_code = _fast_lane(function, kinds, lane_arguments, converted)
-        body.insert(0, f"    if {' and '.join(lane)}:\n" + lane_code)
         scope["_route"] = getattr(function, "__mecvoo_float_route__", None)
         scope["_empty"] = np.empty
+        lane_code = _fast_lane(scope["_route"], kinds, lane_arguments, converted)
+        body.insert(0, f"    if {' and '.join(lane)}:\n" + lane_code)
     source = (
         f"def {function.__name__}({', '.join(header)}):\n"
         + "\n".join(body)
