@@ -43,6 +43,7 @@ import sys
 import textwrap
 import time
 from collections.abc import Callable
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -304,6 +305,17 @@ def best_of(func: Callable[[], object], repeats: int) -> tuple[float, object]:
         result = func()
         best = min(best, time.perf_counter() - start)
     return best, result
+
+
+@contextmanager
+def one_thread():
+    """numba's parallel loops on one thread inside the block: the same compiled code."""
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(threads)
 
 
 def timed(func: Callable[[], object]) -> tuple[float, object]:
@@ -729,9 +741,7 @@ def main(argv: list[str] | None = None) -> int:
         lambda: simulate(model, start, DT, AIRCRAFT, forces_numba, dt=DT, engine="numba"),
         max(repeats, 5),
     )
-    threads = numba.get_num_threads()
-    numba.set_num_threads(1)  # the same compiled loop, its prange on one thread
-    try:
+    with one_thread():  # the same compiled loop, its prange on one thread
         one_thread_s, single_1 = best_of(
             lambda: simulate(model, start, FLIGHT_S, AIRCRAFT, forces_numba, dt=DT, engine="numba"),
             repeats,
@@ -740,8 +750,6 @@ def main(argv: list[str] | None = None) -> int:
             lambda: simulate(model, start, DT, AIRCRAFT, forces_numba, dt=DT, engine="numba"),
             max(repeats, 5),
         )
-    finally:
-        numba.set_num_threads(threads)
     same_1 = bool(np.array_equal(single_1.states, single.states))
     engines_check = Check(
         f"numba vs numpy engine, one aircraft, {numpy_single_s:g} s",
@@ -831,6 +839,7 @@ def main(argv: list[str] | None = None) -> int:
         rows,
     )
     print(f"  numba / numpy engine: {numba_rate / numpy_rate:,.0f}x the steps per second")
+    threads = numba.get_num_threads()
     say(
         f"1 step: the fixed cost of a simulate call (no compile), {overhead_s * 1e3:.2f} ms with "
         f"{threads} threads ({overhead_s / numba_s:.0%} of the 60 s run), {overhead_1_s * 1e3:.2f}"
@@ -990,17 +999,13 @@ def main(argv: list[str] | None = None) -> int:
 
     start_q, batch_q = as_quaternion(start), as_quaternion(batch_states)
     simulate(quaternion, start_q, DT, AIRCRAFT, forces_q, dt=DT, engine="numba")  # the JIT
-    threads = numba.get_num_threads()
-    numba.set_num_threads(1)
-    try:
+    with one_thread():
         single_q_s, _ = best_of(
             lambda: simulate(
                 quaternion, start_q, FLIGHT_S, AIRCRAFT, forces_q, dt=DT, engine="numba"
             ),
             repeats,
         )
-    finally:
-        numba.set_num_threads(threads)
     simulate(quaternion, batch_q, DT, batch_params, forces_q, dt=DT, engine="numba")  # the JIT
     batch_q_s, batch_q_run = best_of(
         lambda: simulate(
