@@ -13,8 +13,22 @@ pytest.importorskip("sphinx")
 pytest.importorskip("myst_nb")
 
 
+#: A record that a notebook's kernel process, not the build, writes on the build's stderr:
+#: tornado's report of an exception in a ZMQ stream callback, which a kernel can log as it shuts
+#: down (a race: seen once in CI, where the other documentation tests passed, after more than ten
+#: clean fresh-clone builds; ipykernel 7.4, pyzmq 27.3). A notebook that fails to execute is still a
+#: problem here: myst-nb reports it as a Sphinx warning.
+KERNEL_SHUTDOWN_LOG = re.compile(
+    r"ERROR:tornado\.general:Uncaught exception in ZMQStream callback$"
+)
+
+
 def _problems(stderr: str) -> list[str]:
-    return [line for line in stderr.splitlines() if "ERROR" in line or "WARNING:" in line]
+    return [
+        line
+        for line in stderr.splitlines()
+        if ("ERROR" in line or "WARNING:" in line) and not KERNEL_SHUTDOWN_LOG.match(line)
+    ]
 
 
 def test_docs_build_with_warnings_as_errors(docs_site):
