@@ -130,19 +130,76 @@ def test_a_body_does_not_depend_on_its_place_in_the_batch_or_the_threads():
     np.testing.assert_array_equal(serial, whole)
 
 
-@needs_libmvec
-def test_the_generated_loop_calls_the_avx2_vector_functions():
-    compiled = rigid_body("euler").compile()
+def block_assembly(compiled, name: str) -> str:
+    """The assembly of one function of the block loop of ``compiled`` (no inputs function),
+    generated and run on one block of the rigid body's states."""
     loop = _fast._block_loop(compiled, None, True, cache=False)  # from the disk: no assembly
-    states = rigid_states(64)
-    params = np.repeat(RIGID[:, None], 64, axis=1)
-    loop(states, params, np.zeros(1), 0.0, 0.01, 1, 1, np.empty((12, 2, 64)), _fast.BLOCK)
-    rhs = loop.py_func.__globals__["rhs_block"]
-    assembly = rhs.inspect_asm(rhs.signatures[0])
+    states = rigid_states(64) if compiled.n_states == 12 else np.zeros((compiled.n_states, 64))
+    params = np.ones((len(compiled.model.parameters), 64))
+    loop(states, params, np.zeros(1), 0.0, 0.01, 1, 1, np.empty((compiled.n_states, 2, 64)),
+         _fast.BLOCK)  # fmt: skip
+    function = loop.py_func.__globals__[name]
+    return function.inspect_asm(function.signatures[0])
+
+
+@needs_libmvec
+def test_the_generated_loop_calls_the_avx2_vector_functions(aircraft):
+    model, _, _ = aircraft
+    assembly = block_assembly(model.compile(), "rhs_pass")
     letter, lanes = _fast._libmvec()
-    assert {f"_ZGV{letter}N{lanes}v_sin", f"_ZGV{letter}N{lanes}v_cos"} <= set(
+    assert {f"_ZGV{letter}N{lanes}vv_atan2", f"_ZGV{letter}N{lanes}v_asin"} <= set(
         re.findall(r"_ZGV\w+", assembly)
     )
+
+
+@needs_libmvec
+@pytest.mark.skipif(not _fast._fused_multiply_add(), reason="no FMA instructions here")
+def test_the_euler_angles_sines_and_cosines_come_from_one_vector_reduction_each():
+    """psi, theta and phi: one call of _fast_math.sincos each (FMA on 4 lanes), no libmvec."""
+    compiled = rigid_body("euler").compile()
+    source, _, _ = _fast._block_program(compiled, True)
+    assert sorted(re.findall(r"= fm_sincos\(v_(\w+)\)", source)) == ["phi", "psi", "theta"]
+    assembly = block_assembly(compiled, "rhs_pass")
+    assert not re.findall(r"_ZGV\w+_(?:sin|cos)\b", assembly)
+    assert re.search(r"vfmadd\w*pd\s+%ymm", assembly)
+
+
+@needs_libmvec
+@pytest.mark.skipif(not _fast._fused_multiply_add(), reason="no FMA instructions here")
+def test_an_angle_that_the_forces_read_keeps_its_own_sine_and_cosine():
+    """A force function reading theta (a pitch damper on theta - 0.05): theta's row must stay
+    the state's value, so its sine and cosine stay libmvec's; psi and phi are still paired."""
+
+    @numba.njit
+    def pitch_hold(t, state, parameters):
+        return np.array([0.0, 0.0, 0.0, 0.0, -500.0 * (state[7] - 0.05), 0.0])
+
+    compiled = rigid_body("euler").compile()
+    forces = _fast._force_program(pitch_hold, compiled)
+    source, _, _ = _fast._block_program(compiled, True, (), forces)
+    assert sorted(re.findall(r"= fm_sincos\(v_(\w+)\)", source)) == ["phi", "psi"]
+    assert "vm_sin(v_theta)" in source and "vm_cos(v_theta)" in source
+
+
+@needs_libmvec
+def test_an_angle_beyond_the_reduction_s_range_is_reduced_by_libm():
+    """Bodies with psi = 1e17 and -3e20 rad (beyond 2^53 sincos's x 2/pi is not the integer
+    nearest to it, and its reduction is wrong) and theta = NaN in a block: the first two agree
+    with the one-body loop (libm) to round-off, the NaN stays in its body, and the other bodies
+    are bitwise what they are without them."""
+    compiled = rigid_body("euler").compile()
+    states = rigid_states(64)
+    params = np.repeat(RIGID[:, None], 64, axis=1)
+    plain = _fast.rk4(compiled, spring_forces, states, params, 0.0, 0.01, 100, 100)[:, -1]
+    states[6, 5], states[6, 40], states[7, 22] = 1e17, -3e20, np.nan
+    batch = _fast.rk4(compiled, spring_forces, states, params, 0.0, 0.01, 100, 100)[:, -1]
+    single = one_by_one(compiled, spring_forces, states[:, [5, 40]], params[:, [5, 40]], 0.01,
+                        100)  # fmt: skip
+    scale = np.abs(single).max(axis=1, keepdims=True)
+    assert (np.abs(batch[:, [5, 40]] - single) <= 1e-12 * scale).all()
+    assert np.isnan(batch[:, 22]).any()
+    others = np.setdiff1d(np.arange(64), [5, 22, 40])
+    np.testing.assert_array_equal(batch[:, others], plain[:, others])
 
 
 ULP_CASES = {

@@ -424,9 +424,13 @@ def vector_math():
         compiled = numba.njit(error_model="numpy")(run)
         return lambda *args: (out := np.empty(args[0].shape), compiled(*args, out))[0]
 
+    sine = numba.njit(inline="always")(lambda x: fm.sincos(x)[0])
+    cosine = numba.njit(inline="always")(lambda x: fm.sincos(x)[1])
     return {
         "sin": (loop(fm.sin, 1), loop(fm.trig_outside, 1)),
         "cos": (loop(fm.cos, 1), loop(fm.trig_outside, 1)),
+        "sin of sincos": (loop(sine, 1), loop(fm.trig_outside, 1)),
+        "cos of sincos": (loop(cosine, 1), loop(fm.trig_outside, 1)),
         "atan2": (loop(fm.atan2, 2), loop(fm.atan2_outside, 2)),
         "cbrt": (loop(fm.cbrt, 1), loop(fm.cbrt_outside, 1)),
     }
@@ -459,6 +463,8 @@ def test_vectorised_functions_are_within_an_ulp_and_a_half_of_mpmath(vector_math
     cases = [
         ("sin", (angles,), mpmath.sin, 1.0),
         ("cos", (angles,), mpmath.cos, 1.0),
+        ("sin of sincos", (angles,), mpmath.sin, 1.0),  # measured 0.74 ulp
+        ("cos of sincos", (angles,), mpmath.cos, 1.0),
         ("atan2", tuple(octants), mpmath.atan2, 1.4),
         ("cbrt", (cubes,), lambda x: mpmath.sign(x) * mpmath.cbrt(abs(x)), 1.0),
     ]
@@ -480,8 +486,9 @@ def test_vectorised_functions_flag_what_they_do_not_reproduce(vector_math):
     assert atan2_outside(special, 0 * ones).tolist() == [True, True, False, True, True, True, False]
     assert atan2_outside(ones, special).tolist() == [False, False, False] + [True] * 3 + [False]
     # inside the domains, the signs of zeros and the axes are numpy's
-    sin, _ = vector_math["sin"]
-    np.testing.assert_array_equal(np.signbit(sin(np.array([0.0, -0.0]))), [False, True])
+    for name in ("sin", "sin of sincos"):
+        sin, _ = vector_math[name]
+        np.testing.assert_array_equal(np.signbit(sin(np.array([0.0, -0.0]))), [False, True])
     atan2, _ = vector_math["atan2"]
     y = np.array([0.0, -0.0, 0.0, -0.0, 1.0, -1.0, 1.0, 2.0])
     x = np.array([1.0, 1.0, -1.0, -1.0, 0.0, -0.0, 1.0, -2.0])

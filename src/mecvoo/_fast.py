@@ -10,7 +10,11 @@ loop over the bodies that LLVM vectorises (4 bodies per AVX2 instruction). The t
 functions of those loops (``sin cos tan asin acos atan atan2 exp log pow`` ...) are glibc's
 vector math library (libmvec), called through LLVM's vector-function ABI where it is available
 (Linux on x86-64 with AVX2 or SSE4); elsewhere they are the scalar ``math`` functions and only
-the arithmetic is vectorised. Everything here has a pure numpy twin in :mod:`mecvoo.dynamics`,
+the arithmetic is vectorised. On a processor with FMA, the sine and cosine of a state that only
+they read (the Euler angles psi, theta, phi of the rigid body) come together from one reduction,
+:func:`mecvoo._fast_math.sincos`, written into the loop (for the benchmark's aircraft 5 % more
+body-steps per second than two libmvec calls each); a block with such an angle beyond 2^20 rad,
+infinite or NaN is evaluated again with that angle replaced by ``atan2(sin x, cos x)`` of libm. Everything here has a pure numpy twin in :mod:`mecvoo.dynamics`,
 which is used when numba is absent.
 
 A jitted force function ``inputs(t, state, parameters)`` of straight-line code (assignments of
@@ -24,11 +28,11 @@ of a run are written as ``1`` and ``x`` (the jet's thrust law has no ``pow`` lef
 Results: with the scalar functions the block loop performs, for every body, the same
 operations in the same order as the one-body loop, so the two agree bit for bit (and the
 translations above change no result: the same operations, ``pow(x, 0) = 1`` and
-``pow(x, 1) = x`` exactly); libmvec's
-functions are accurate to 4 ulp (glibc manual, "Errors in Math Functions"), so with them a
-batch agrees with single runs to round-off. Either way a body's result depends only on its
-own initial state and parameters, not on its place in the batch, the batch size or the
-number of threads (the last block is padded with copies of its last body, so that every body
+``pow(x, 1) = x`` exactly); libmvec's functions are accurate to 4 ulp (glibc manual, "Errors
+in Math Functions") and sincos to 0.74 ulp (measured against mpmath), so with them a batch
+agrees with single runs to round-off. Either way a body's result depends only on its own
+initial state and parameters, not on its place in the batch, the batch size or the number of
+threads (the last block is padded with copies of its last body, so that every body
 is computed in the vector lanes).
 
 A batched loop without an inputs function (``inputs=None``, as in :mod:`mecvoo.montecarlo`)
@@ -359,6 +363,34 @@ def _boolean(node: ast.AST) -> bool:
     )
 
 
+def _sincos_pairs(program: _Program, states: set[str]) -> dict[str, tuple[str, str]]:
+    """``{x: (a, b)}`` for the varying statements ``a = sin(x)`` and ``b = cos(x)`` of a state
+    ``x`` that no other statement reads (the rigid body's Euler angles), which the batched loop
+    computes together (:func:`mecvoo._fast_math.sincos`)."""
+    found: dict[str, dict[str, str]] = {}
+    for name, value in program.varying:
+        if (
+            isinstance(value, ast.Call) and isinstance(value.func, ast.Name)
+            and value.func.id in ("sin", "cos") and len(value.args) == 1
+            and isinstance(value.args[0], ast.Name) and value.args[0].id in states
+        ):  # fmt: skip
+            found.setdefault(value.args[0].id, {}).setdefault(value.func.id, name)
+    pairs = {x: (f["sin"], f["cos"]) for x, f in found.items() if len(f) == 2}
+    fused = {name for pair in pairs.values() for name in pair}
+    others = [value for name, value in program.statements if name not in fused]
+    read = set().union(*(program.used(value) for value in [*others, *program.outputs]))
+    return {x: pair for x, pair in pairs.items() if x not in read}
+
+
+@lru_cache(maxsize=1)
+def _fused_multiply_add() -> bool:
+    """Whether this processor has FMA instructions (:func:`mecvoo._fast_math.sincos` is then
+    faster than two libmvec calls; without them LLVM's ``fma`` is a call)."""
+    import llvmlite.binding as llvm
+
+    return bool(llvm.get_host_cpu_features().get("fma"))
+
+
 class _Program:
     """The lambdified right-hand side of a model as statements: ``arguments`` (names of the
     states, inputs and parameters), ``statements`` ``[(name, expression)]`` -- split into
@@ -616,8 +648,32 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
     program = _program(compiled, vector, exponents, forces)
     arguments, statements, outputs = program.arguments, program.statements, program.outputs
     setup, varying, used, code = program.setup, program.varying, program.used, program.code
-    # then runs of plain statements, and single piecewise statements with calls
+    names = program.names
+    states = set(arguments[: compiled.n_states]) - program.computed
+    pairs = _sincos_pairs(program, states) if vector and _fused_multiply_add() else {}
+    partner = {sine: cosine for sine, cosine in pairs.values()}  # computed together
     segments: list[tuple[str, list]] = [("plain", setup)]
+    if pairs:  # each pair where the first of its two statements was
+        from mecvoo import _fast_math
+
+        angle_of = {name: x for x, pair in pairs.items() for name in pair}
+        varying, placed = [], set()
+        for name, value in program.varying:
+            x = angle_of.get(name)
+            if x is None:
+                varying.append((name, value))
+            elif x not in placed:
+                placed.add(x)
+                varying.append((pairs[x][0], ast.Name(x)))
+        names = {
+            **names,
+            "fm_sincos": _fast_math.sincos,
+            "fm_trig_outside": _fast_math.trig_outside,
+            "sin": math.sin,
+            "cos": math.cos,
+            "atan2": math.atan2,
+        }
+    # then runs of plain statements, and single piecewise statements with calls
     for name, value in varying:
         chain = _branches(value)
         if chain is not None:
@@ -638,6 +694,8 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
         for item in items:
             if isinstance(item[0], str):
                 defined_in[item[0]] = k
+                if item[0] in partner:
+                    defined_in[partner[item[0]]] = k
     rows: dict[str, int] = {}  # intermediate values needed by a later segment
     for k, (_, items) in enumerate(segments):
         for item in items:
@@ -656,9 +714,11 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
                 lines.append(f"v_{name} = w[{_offset('tmp', rows[name])} + j]")
         return lines
 
+    def row(name: str) -> str:
+        return f"w[{_offset('tmp', rows[name])} + j]"
+
     def store(name: str) -> str:
-        value = f"1.0 if v_{name} else 0.0" if name in boolean else f"v_{name}"
-        return f"w[{_offset('tmp', rows[name])} + j] = {value}"
+        return f"{row(name)} = {f'1.0 if v_{name} else 0.0' if name in boolean else f'v_{name}'}"
 
     def loop(body: list[str], indent: str = "    ") -> list[str]:
         inner = indent + "    "
@@ -666,18 +726,25 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
 
     lines = ["def setup_block(w, lanes):", "    pass"]
     for k, (kind, items) in enumerate(segments):
-        if k == 1:
+        if k == 1 and pairs:
+            lines += ["\n\ndef rhs_pass(w, lanes, v_t):", "    outside = False"]
+        elif k == 1:
             lines.append("\n\ndef rhs_block(w, lanes, v_t):")
         if kind == "plain":
             needed = set().union(*(used(value) for _, value in items))
             local = {name for name, _ in items if isinstance(name, str)}
+            local |= {partner[name] for name in local if name in partner}
             body = loads(needed, local)
             for name, value in items:
-                if isinstance(name, str):
+                if name in partner:  # sin and cos of a state
+                    body.append(f"v_{name}, v_{partner[name]} = fm_sincos({code(value)})")
+                    body.append(f"outside |= fm_trig_outside({code(value)})")
+                elif isinstance(name, str):
                     body.append(f"v_{name} = {code(value)}")
                 else:  # the index of a result
                     body.append(f"w[{_offset('out', name)} + j] = {code(value)}")
-            body += [store(name) for name, _ in items if name in local and name in rows]
+            defined = [n for name, _ in items if name in local for n in (name, partner.get(name))]
+            body += [store(name) for name in defined if name in rows]
             lines += loop(body)
         else:
             ((name, value, chain),) = items
@@ -703,7 +770,19 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
                 if name in rows else ["pass"],
                 "        ",
             )  # fmt: skip
-    return "\n".join(lines) + "\n", len(rows), program.names
+    if pairs:
+        # a body with an angle |x| > 2^20, inf or NaN: the pass again, with that angle replaced
+        # by atan2(sin x, cos x) from libm (the stage's copy of the state: no other statement
+        # reads it)
+        fix = []
+        for x in pairs:
+            argument = f"w[{_offset('arg', arguments.index(x))} + j]"
+            fix += [f"v_{x} = {argument}", f"if fm_trig_outside(v_{x}):",
+                    f"    {argument} = atan2(sin(v_{x}), cos(v_{x}))"]  # fmt: skip
+        lines += ["    return outside", "\n\ndef rhs_block(w, lanes, v_t):",
+                  "    if rhs_pass(w, lanes, v_t):", *loop(fix, "        "),
+                  "        rhs_pass(w, lanes, v_t)"]  # fmt: skip
+    return "\n".join(lines) + "\n", len(rows), names
 
 
 def _offset(region: str, row: int) -> str:
@@ -809,8 +888,9 @@ def run(x0, params, data, t0, dt, steps, every, history, lanes):
             return cached
     namespace = {"np": np, "prange": numba.prange, "inputs": inputs, **names, **constants}
     exec(compile(source, label, "exec"), namespace)
-    for name in ("setup_block", "rhs_block"):
-        namespace[name] = numba.njit(namespace[name], error_model="numpy")
+    for name in ("setup_block", "rhs_pass", "rhs_block"):
+        if name in namespace:
+            namespace[name] = numba.njit(namespace[name], error_model="numpy")
     exec(compile(loop_source, label, "exec"), namespace)
     for name in ("stage", "fly_block"):
         namespace[name] = numba.njit(namespace[name], error_model="numpy")
@@ -828,8 +908,8 @@ def _cache_directory() -> Path | None:
     return directory if os.access(directory, os.W_OK) else None
 
 
-_BLOCK_FUNCTIONS = {"setup_block": "", "rhs_block": "", "stage": "", "fly_block": "",
-                    "run": "parallel=True, "}  # fmt: skip
+_BLOCK_FUNCTIONS = {"setup_block": "", "rhs_pass": "", "rhs_block": "", "stage": "",
+                    "fly_block": "", "run": "parallel=True, "}  # fmt: skip
 
 
 def _cached_loop(source: str, names: dict, constants: dict, functions=_BLOCK_FUNCTIONS):
@@ -840,6 +920,8 @@ def _cached_loop(source: str, names: dict, constants: dict, functions=_BLOCK_FUN
     for name, value in sorted(names.items()):
         if name.startswith("vm_"):
             imports.append(f"{name} = _vector_intrinsic({name[3:]!r})")
+        elif name.startswith("fm_"):
+            imports.append(f"from mecvoo._fast_math import {name[3:]} as {name}")
         elif getattr(math, name, None) is value:
             imports.append(f"from math import {name}")
         else:
@@ -850,6 +932,10 @@ def _cached_loop(source: str, names: dict, constants: dict, functions=_BLOCK_FUN
             f"\ndef {name}(",
             f"\n@numba.njit({options}error_model='numpy', cache=True)\ndef {name}(",
         )
+    if any(name.startswith("fm_") for name in names):  # numba's cache does not see a change
+        from mecvoo._fast_kernels import _fast_math_digest  # of _fast_math: the hash does
+
+        imports.append(f"# mecvoo._fast_math {_fast_math_digest()}")
     header = [
         '"""Generated by mecvoo._fast (an RK4 loop of one model); safe to delete."""',
         "import numba",

@@ -16,6 +16,10 @@ rounded result (measured against mpmath in ``tests/test_fast_kernels.py``: sin a
 * **sin, cos** of |x| <= 2^20: Cody-Waite reduction by pi/2 in three parts (33, 33 and 53
   bits, so that ``n * part`` is exact for the first two), carried as a sum of two doubles into
   the kernels ``x + x^3 S(x^2)`` and ``1 - x^2/2 + x^4 C(x^2)`` on [-pi/4, pi/4].
+* **sincos(x)**, both of |x| <= 2^20 from one reduction, for processors with fused multiply-add
+  (the batched RK4 loop's sines and cosines of the attitude angles, :mod:`mecvoo._fast`):
+  x - n pi/2 with pi/2 in three doubles, the first product exact by FMA, the second by FMA and
+  Knuth's two-sum, and the same kernels in FMA steps (0.74 ulp measured).
 * **atan2(y, x)** of finite (x, y), not both zero: ``t = min / max`` of |x|, |y| is reduced
   to [-1/2, 1/2] with ``atan(1) = pi/4`` (one division either way), and the octant is added
   as a constant carried in two doubles.
@@ -40,6 +44,7 @@ __all__ = [
     "cbrt_outside",
     "cos",
     "sin",
+    "sincos",
     "trig_outside",
 ]
 
@@ -70,6 +75,8 @@ R0, R1, R2, R3, R4, R5 = (
 #: pi, pi/2 and pi/4, each as the nearest double plus the nearest double to the rest
 PI, PI_LOW = 3.141592653589793, 1.2246467991473532e-16
 PI_2, PI_2_LOW = 1.5707963267948966, 6.123233995736766e-17
+#: the nearest double to pi/2 - PI_2 - PI_2_LOW (what is left is below 1e-49)
+PI_2_TAIL = -1.4973849048591698e-33
 PI_4, PI_4_LOW = 0.7853981633974483, 3.061616997868383e-17
 #: pi/2 in three parts: the first two have 33 bits, so n * part is exact for |n| < 2^20
 PI_2_A, PI_2_B, PI_2_C = 1.5707963267341256, 6.077100506303966e-11, 2.0222662487959506e-21
@@ -108,6 +115,17 @@ def _float(typingctx, bits):
         return builder.bitcast(args[0], ir.DoubleType())
 
     return types.float64(types.int64), codegen
+
+
+@intrinsic
+def _fma(typingctx, a, b, c):
+    """a b + c rounded once (LLVM ``llvm.fma``: one vfmadd instruction where the processor has
+    FMA; vectorises)."""
+
+    def codegen(context, builder, signature, args):
+        return builder.fma(*args)
+
+    return types.float64(types.float64, types.float64, types.float64), codegen
 
 
 # --- sin and cos -------------------------------------------------------------------------------
@@ -168,6 +186,36 @@ def cos(x: float) -> float:
     odd, lower = _quadrant(n)
     value = _sin_kernel(high, low, z) if odd else _cos_kernel(high, low, z)
     return -value if odd != lower else value
+
+
+@njit(inline="always")
+def sincos(x: float) -> tuple[float, float]:
+    """(sin x, cos x) for |x| <= 2^20 (see :func:`trig_outside`), from one reduction.
+
+    ``first = x - n PI_2`` is exact in one FMA (|n| < 2^20 and |first| <= pi/4 + 2^-30: a
+    multiple of PI_2's last place that fits in 53 bits); ``n PI_2_LOW`` is split exactly into
+    two doubles by an FMA, and Knuth's two-sum keeps the rounding error of ``first - n
+    PI_2_LOW``: the reduced angle is ``high + low`` to about 2^-106 of pi/4. The kernels are
+    :func:`sin`'s, written in FMA steps. sin(-0.0) is -0.0.
+    """
+    n = np.rint(x * TWO_OVER_PI)
+    first = _fma(-n, PI_2, x)
+    product = n * PI_2_LOW
+    product_low = _fma(n, PI_2_LOW, -product)  # n PI_2_LOW = product + product_low exactly
+    high = first - product
+    back = high - first  # first - product = high + error
+    error = (first - (high - back)) - (product + back)
+    low = _fma(-n, PI_2_TAIL, error - product_low)
+    z = high * high
+    half = 0.5 * z
+    head = 1.0 - half
+    sine = _fma(z, _fma(z, _fma(z, _fma(z, _fma(z, S5, S4), S3), S2), S1), S0)
+    sine = x if abs(x) < SIN_IS_X else high + _fma(high * z, sine, low * head)
+    cosine = _fma(z, _fma(z, _fma(z, _fma(z, _fma(z, C5, C4), C3), C2), C1), C0)
+    cosine = head + (((1.0 - head) - half) + _fma(z * z, cosine, -high * low))
+    odd, lower = _quadrant(n)
+    s, c = (cosine, sine) if odd else (sine, cosine)
+    return (-s if lower else s), (-c if odd != lower else c)
 
 
 @njit(inline="always")
