@@ -14,8 +14,9 @@ the arithmetic is vectorised. On a processor with FMA, the sine and cosine of a 
 they read (the Euler angles psi, theta, phi of the rigid body) come together from one reduction,
 :func:`mecvoo._fast_math.sincos`, written into the loop (for the benchmark's aircraft 5 % more
 body-steps per second than two libmvec calls each); a block with such an angle beyond 2^20 rad,
-infinite or NaN is evaluated again with that angle replaced by ``atan2(sin x, cos x)`` of libm. Everything here has a pure numpy twin in :mod:`mecvoo.dynamics`,
-which is used when numba is absent.
+infinite or NaN is evaluated again with that angle replaced by ``atan2(sin x, cos x)`` of
+libm. Everything here has a pure numpy twin in :mod:`mecvoo.dynamics`, which is used when
+numba is absent.
 
 A jitted force function ``inputs(t, state, parameters)`` of straight-line code (assignments of
 arithmetic, numbers and ``numpy``/``math`` functions of the time, ``state[i]`` and
