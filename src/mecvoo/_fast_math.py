@@ -192,8 +192,8 @@ def cos(x: float) -> float:
 def sincos(x: float) -> tuple[float, float]:
     """(sin x, cos x) for |x| <= 2^20 (see :func:`trig_outside`), from one reduction.
 
-    ``first = x - n PI_2`` is exact in one FMA (|n| < 2^20 and |first| <= pi/4 + 2^-30: a
-    multiple of PI_2's last place that fits in 53 bits); ``n PI_2_LOW`` is split exactly into
+    ``first = x - n PI_2`` is exact in one FMA (n = 0, or n != 0 and |x| > pi/4: the difference
+    is a multiple of 2^-53 below 1 in magnitude, 53 bits); ``n PI_2_LOW`` is split exactly into
     two doubles by an FMA, and Knuth's two-sum keeps the rounding error of ``first - n
     PI_2_LOW``: the reduced angle is ``high + low`` to about 2^-106 of pi/4. The kernels are
     :func:`sin`'s, written in FMA steps. sin(-0.0) is -0.0.
