@@ -131,12 +131,11 @@ def test_a_body_does_not_depend_on_its_place_in_the_batch_or_the_threads():
 
 
 def block_assembly(compiled, name: str) -> str:
-    """The assembly of one function of the block loop of ``compiled`` (no inputs function),
-    generated and run on one block of the rigid body's states."""
+    """The assembly of one function of the block loop of a 12-state ``compiled`` model (no
+    inputs function), generated and run on one block of the rigid body's states."""
     loop = _fast._block_loop(compiled, None, True, cache=False)  # from the disk: no assembly
-    states = rigid_states(64) if compiled.n_states == 12 else np.zeros((compiled.n_states, 64))
     params = np.ones((len(compiled.model.parameters), 64))
-    loop(states, params, np.zeros(1), 0.0, 0.01, 1, 1, np.empty((compiled.n_states, 2, 64)),
+    loop(rigid_states(64), params, np.zeros(1), 0.0, 0.01, 1, 1, np.empty((12, 2, 64)),
          _fast.BLOCK)  # fmt: skip
     function = loop.py_func.__globals__[name]
     return function.inspect_asm(function.signatures[0])

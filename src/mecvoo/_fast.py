@@ -650,7 +650,7 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
     arguments, statements, outputs = program.arguments, program.statements, program.outputs
     setup, varying, used, code = program.setup, program.varying, program.used, program.code
     names = program.names
-    states = set(arguments[: compiled.n_states]) - program.computed
+    states = set(arguments[: compiled.n_states])
     pairs = _sincos_pairs(program, states) if vector and _fused_multiply_add() else {}
     partner = {sine: cosine for sine, cosine in pairs.values()}  # computed together
     segments: list[tuple[str, list]] = [("plain", setup)]
@@ -738,8 +738,9 @@ def _block_program(compiled, vector: bool, exponents: tuple = (),
             body = loads(needed, local)
             for name, value in items:
                 if name in partner:  # sin and cos of a state
-                    body.append(f"v_{name}, v_{partner[name]} = fm_sincos({code(value)})")
-                    body.append(f"outside |= fm_trig_outside({code(value)})")
+                    angle = code(value)
+                    body.append(f"v_{name}, v_{partner[name]} = fm_sincos({angle})")
+                    body.append(f"outside |= fm_trig_outside({angle})")
                 elif isinstance(name, str):
                     body.append(f"v_{name} = {code(value)}")
                 else:  # the index of a result
