@@ -135,8 +135,14 @@ def test_bad_studies_are_refused():
         Uniform(1.0, 0.0)
     with pytest.raises(ValueError, match="outputs: no state named 'h'"):
         study(outputs=("h",))
-    with pytest.raises(ValueError, match="flights must be at least 1"):
+    with pytest.raises(
+        ValueError, match=r"flights must be a number of flights \(1 or more\), got 0$"
+    ):
         study().run(0)
+    with pytest.raises(TypeError, match=r"chunk_size must be .* \(an integer\), got 64\.0"):
+        study().run(10, chunk_size=64.0)
+    with pytest.raises(TypeError, match=r"seed must be a random seed \(an integer\), got True"):
+        study(seed=True)
     with pytest.raises(TypeError, match=r"client must be a distributed\.Client"):
         study().run(10, client=3)
 

@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from mecvoo._backend import Real
+from mecvoo._backend import ANY, Integer, Real, accepts
 from mecvoo.dynamics import CompiledModel, simulate
 from mecvoo.rotations import dcm_from_euler
 
@@ -47,6 +47,9 @@ __all__ = ["MonteCarlo", "MonteCarloResult", "Normal", "StudyError", "Uniform"]
 STREAM = 1024
 #: Default flights per chunk (a multiple of STREAM and of the batch loop's block).
 CHUNK = 1024
+#: The kinds of run()'s counts and of the study's seed (the package's validation layer).
+FLIGHTS = Integer("a number of flights (1 or more)", low=1)
+SEED = Integer("a random seed")
 #: The wind components a study can disperse or set [m/s], NED.
 WIND = ("wind_n", "wind_e")
 
@@ -364,8 +367,7 @@ class MonteCarlo:
             if name not in names:
                 raise ValueError(f"outputs: no state named {name!r}; the states are "
                                  f"{', '.join(names)}")  # fmt: skip
-        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)):
-            raise TypeError(f"seed must be an int, got {self.seed!r}")
+        seed, _ = SEED.normalise(self.seed, "seed")
         if "theta" not in names:
             if wind.any() or any(name in WIND for name in self.dispersions):
                 raise ValueError("a wind needs a flat-Earth model with Euler angles")
@@ -375,6 +377,7 @@ class MonteCarlo:
         set_(self, "wind", wind)
         set_(self, "outputs", outputs)
         set_(self, "dispersions", dict(self.dispersions))
+        set_(self, "seed", seed)
         steps = round(self.t_final / self.dt)
         if not (steps >= 1 and abs(steps * self.dt - self.t_final) <= 1e-9 * self.t_final):
             raise ValueError(f"t_final / dt must be a positive whole number of steps, got "
@@ -465,6 +468,13 @@ class MonteCarlo:
             low[name], high[name] = history.min(axis=1), history.max(axis=1)
         return _Partial(start, stop, final, mean, m2, low, high)
 
+    @accepts(
+        self=ANY,
+        flights=FLIGHTS,
+        chunk_size=FLIGHTS,
+        client=ANY,
+        symbolic="is numeric (flights are flown): give whole numbers",
+    )
     def run(self, flights: int, chunk_size: int = CHUNK, client: Any = None) -> MonteCarloResult:
         """Fly ``flights`` flights in chunks of ``chunk_size``, here or on a dask cluster.
 
@@ -489,11 +499,6 @@ class MonteCarlo:
             scheduler allows (``distributed.scheduler.allowed-failures``); the study never
             returns fewer flights than asked for.
         """
-        for name, value in (("flights", flights), ("chunk_size", chunk_size)):
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-                raise TypeError(f"{name} must be an int, got {value!r}")
-            if value < 1:
-                raise ValueError(f"{name} must be at least 1, got {value!r}")
         bounds = [(a, min(a + chunk_size, flights)) for a in range(0, flights, chunk_size)]
         if client is None:
             partials = [self.chunk(a, b) for a, b in bounds]
