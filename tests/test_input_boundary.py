@@ -205,6 +205,17 @@ def test_models_outside_their_range_say_so():
 # --- exact only when it should be (issue 10, section 1) -------------------------------------------
 
 
+def test_a_one_number_parameter_offers_no_array_in_its_type_error():
+    one = Real("a time step in s", low=0.0, open_low=True, array=False)
+    for wrong in ("0.1", None):
+        with pytest.raises(TypeError, match=r"^dt must be a time step in s \(one number\), got"):
+            one.normalise(wrong, "dt")
+    with pytest.raises(TypeError, match=r"^dt must be a time step in s: one number, got list"):
+        one.normalise([0.1, 0.2], "dt")
+    with pytest.raises(TypeError, match=r"\(a number, an array or a sympy expression\), got str"):
+        Real("a time step in s").normalise("0.1", "dt")
+
+
 def test_a_float_makes_the_call_numeric():
     target = (10981457.0, -13087191.0, -20360055.0)
     az, el, rng = look_angles(target, rad(-15), rad(-47), 1000.0)

@@ -278,10 +278,8 @@ class Real(Kind):
             return lazy, ARRAY | _precision(lazy)
         if isinstance(value, numbers.Real) and not isinstance(value, bool):  # Fraction, ...
             return self.normalise(float(value), name)
-        raise TypeError(
-            f"{name} must be {self.description} (a number, an array or a sympy expression), "
-            f"got {_got(value)}"
-        )
+        forms = "a number, an array or a sympy expression" if self.array else "one number"
+        raise TypeError(f"{name} must be {self.description} ({forms}), got {_got(value)}")
 
     def _array(self, array: np.ndarray, name: str) -> np.ndarray:
         array = _float_array(array, name, self.description)
