@@ -6,8 +6,10 @@ common-subexpression program); the disk cache is checked by what it does (a seco
 finds the program and never builds the expressions again).
 """
 
+import inspect
 import math
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -99,3 +101,48 @@ def test_the_code_version_names_the_sources():
     version = _codegen.code_version()
     assert len(version) == 16 and int(version, 16) >= 0
     assert _codegen.code_version() == version
+
+
+# --- constants in generated code ---------------------------------------------------------------
+
+#: doubles that sympy's 15-digit printing misses (it prints 1/216.65 as 0.00461573967228248), the
+#: extremes, and random doubles over 40 decades
+CONSTANTS = [
+    1 / 216.65,  # the ISA's 11-20 km layer, 1/T [1/K]
+    9.80665 * 0.0289644 / 8.31446,  # g0 M / R* [K/m]
+    -0.1,
+    5e-324,
+    2.2250738585072014e-308,
+    1.7976931348623157e308,
+    *np.random.default_rng(3).uniform(1.0, 10.0, 200) * 10.0 ** np.arange(-20, 20).repeat(5),
+]
+
+
+@pytest.mark.parametrize("module", ["math", "numpy"])
+def test_generated_code_computes_with_the_very_doubles_of_the_expressions(module):
+    x = sp.Symbol("x")
+    missed = [c for c in CONSTANTS if float(sp.lambdify([x], sp.Float(c) * x, module)(1.0)) != c]
+    assert len(missed) > len(CONSTANTS) // 2  # what sympy's printer does, for the record
+    for c in CONSTANTS:
+        assert float(_codegen.lambdify([x], sp.Float(c) * x, module)(1.0)) == c, c
+    program = _codegen.compile_function([sp.Float(c) * x for c in CONSTANTS], [x], module=module)
+    assert [float(v) for v in program(1.0)] == CONSTANTS
+
+
+def test_a_float_of_more_than_double_precision_keeps_its_digits():
+    x = sp.Symbol("x")
+    third = sp.Float("0.333333333333333333333333333333", 30)
+    source = inspect.getsource(_codegen.lambdify([x], third * x, "math"))
+    assert "0.333333333333333333333333333333" in source
+
+
+def test_the_bundled_aircraft_s_model_reads_its_constants_exactly():
+    from mecvoo.aircraft import load_aircraft
+    from mecvoo.flight_model import flight_model
+
+    model = flight_model(load_aircraft("airbus_course"))
+    source = inspect.getsource(model.compile().scalar)
+    literals = {float(t) for t in re.findall(r"(?<![\w.])\d+\.\d*(?:e[-+]?\d+)?", source)}
+    floats = {abs(float(f)) for e in model.rhs for f in e.atoms(sp.Float)}
+    assert 1 / 216.65 in floats  # the ISA's layers are in the equations
+    assert floats <= literals, sorted(floats - literals)[:5]

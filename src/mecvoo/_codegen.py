@@ -18,6 +18,7 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import itertools
+import math
 import os
 from collections.abc import Callable, Sequence
 from functools import lru_cache
@@ -29,17 +30,42 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-__all__ = ["cached_function", "code_version", "compile_function"]
+__all__ = ["cached_function", "code_version", "compile_function", "lambdify"]
 
 
-class _MathPrinter(PythonCodePrinter):
+class _ExactFloats:
+    """Print a double-precision sympy Float as Python's ``repr`` of the double: the shortest
+    literal that reads back as the same number. sympy prints 15 significant digits, which for
+    9 in 10 doubles reads back as a neighbour (1/216.65 = 0.004615739672282483 is printed
+    0.00461573967228248): the generated code would compute with constants up to 5e-16 off."""
+
+    def _print_Float(self, expr: sp.Float) -> str:
+        value = float(expr)
+        if expr._prec == 53 and math.isfinite(value) and sp.Float(value)._mpf_ == expr._mpf_:
+            return repr(value)
+        return super()._print_Float(expr)
+
+
+class _MathPrinter(_ExactFloats, PythonCodePrinter):
     """Python code on the math module (``math.sin``); Piecewise as conditional expressions."""
 
 
-def _printer(module: str):
+class _NumPyPrinter(_ExactFloats, NumPyPrinter):
+    """Python code on numpy (``numpy.sin``)."""
+
+
+def _printer(module: str, **settings: Any):
     if module == "math":
-        return _MathPrinter({"fully_qualified_modules": True, "standard": "python3"})
-    return NumPyPrinter({"fully_qualified_modules": True})
+        return _MathPrinter({"fully_qualified_modules": True, "standard": "python3", **settings})
+    return _NumPyPrinter({"fully_qualified_modules": True, **settings})
+
+
+def lambdify(arguments: Sequence, expressions: Any, module: str, **options: Any) -> Callable:
+    """``sympy.lambdify`` on the ``math`` or ``numpy`` module with the printer settings
+    lambdify uses by default, but constants printed exactly (:class:`_ExactFloats`)."""
+    printer = _printer(module, fully_qualified_modules=False, inline=True,
+                       allow_unknown_functions=True, user_functions={})  # fmt: skip
+    return sp.lambdify(arguments, expressions, modules=module, printer=printer, **options)
 
 
 def compile_function(

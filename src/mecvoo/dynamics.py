@@ -39,6 +39,7 @@ from mecvoo._backend import (
     Real,
     accepts,
 )
+from mecvoo._codegen import lambdify
 from mecvoo.errors import ValidityWarning
 from mecvoo.kinematics import euler_rates_from_body_rates, quat_derivative
 from mecvoo.rotations import dcm_from_euler, dcm_from_quat
@@ -125,8 +126,8 @@ class RigidBodyModel:
         if "model" not in self._compiled:
             arguments = (*self.states, *self.inputs, *self.parameters)
             expressions = tuple(self.rhs)
-            scalar = sp.lambdify(arguments, expressions, modules="math", cse=True)
-            batched = sp.lambdify(arguments, expressions, modules="numpy", cse=True)
+            scalar = lambdify(arguments, expressions, "math", cse=True)
+            batched = lambdify(arguments, expressions, "numpy", cse=True)
             self._compiled["model"] = CompiledModel(self, scalar, batched)
         return self._compiled["model"]
 

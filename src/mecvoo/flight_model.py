@@ -57,7 +57,7 @@ import numpy as np
 import sympy as sp
 
 from mecvoo._backend import Choice, Instance, accepts
-from mecvoo._codegen import cached_function
+from mecvoo._codegen import cached_function, lambdify
 from mecvoo.aircraft import Aircraft
 from mecvoo.atmosphere import isa, isa_expressions, troposphere
 from mecvoo.dynamics import CompiledModel, rigid_body
@@ -161,8 +161,8 @@ class AircraftModel:
         if "model" not in self._compiled:
             arguments = (*self.states, *self.inputs, *self.parameters)
             expressions = tuple(self.rhs)
-            scalar = sp.lambdify(arguments, expressions, modules="math", cse=True)
-            batched = sp.lambdify(arguments, expressions, modules="numpy", cse=True)
+            scalar = lambdify(arguments, expressions, "math", cse=True)
+            batched = lambdify(arguments, expressions, "numpy", cse=True)
             self._compiled["model"] = CompiledModel(self, scalar, batched)
         return self._compiled["model"]
 
@@ -213,7 +213,7 @@ class AircraftModel:
         if key not in self._compiled:
             arguments = (*self.states, *self.inputs, *self.parameters)
             expressions = [self.outputs[name] for name in names]
-            self._compiled[key] = sp.lambdify(arguments, expressions, modules="numpy", cse=True)
+            self._compiled[key] = lambdify(arguments, expressions, "numpy", cse=True)
         return self._compiled[key]
 
 

@@ -38,6 +38,7 @@ import numpy as np
 import sympy as sp
 
 from mecvoo._backend import ANY, Integer, Real, accepts
+from mecvoo._codegen import lambdify
 from mecvoo.dynamics import CompiledModel, simulate
 from mecvoo.rotations import dcm_from_euler
 
@@ -147,12 +148,10 @@ class _HeldInputs:
 
     def compile(self) -> CompiledModel:
         if "model" not in self._compiled:
-            import sympy as sp
-
             arguments = (*self.states, *self.parameters)
             expressions = tuple(self.model.rhs)
-            scalar = sp.lambdify(arguments, expressions, modules="math", cse=True)
-            batched = sp.lambdify(arguments, expressions, modules="numpy", cse=True)
+            scalar = lambdify(arguments, expressions, "math", cse=True)
+            batched = lambdify(arguments, expressions, "numpy", cse=True)
             self._compiled["model"] = CompiledModel(self, scalar, batched)
         return self._compiled["model"]
 

@@ -49,7 +49,7 @@ import numpy as np
 import sympy as sp
 
 from mecvoo._backend import MATH, Choice, Instance, Integer, Optional, Real, accepts, namespace
-from mecvoo._codegen import cached_function
+from mecvoo._codegen import cached_function, lambdify
 from mecvoo.aircraft import Aircraft
 from mecvoo.atmosphere import isa
 from mecvoo.errors import TrimError
@@ -231,12 +231,10 @@ def _compile_problem(model: AircraftModel, longitudinal: bool) -> _Problem:
     key = f"trim {model.structure!r} longitudinal={longitudinal}"
     scalar = cached_function(build, key, module="math", name="trim_residual", jit=True)
     batched = cached_function(build, key, module="numpy", name="trim_residual")
-    state_function = sp.lambdify(
-        (*(z[n] for n in unknowns), *condition.values()), state, modules="numpy"
-    )
+    state_function = lambdify((*(z[n] for n in unknowns), *condition.values()), state, "numpy")
     names = ("CL", "CD", "rho", "g", "mach")
     outputs = model.output_function(names)
-    scalar_state = sp.lambdify((*(z[n] for n in unknowns), *condition.values()), state, "math")
+    scalar_state = lambdify((*(z[n] for n in unknowns), *condition.values()), state, "math")
     scalar_outputs = cached_function(
         lambda: ([model.outputs[name] for name in names],
                  (*model.states, *model.inputs, *model.parameters), None),
