@@ -23,6 +23,7 @@ import pytest
 import sympy as sp
 
 from mecvoo import rad
+from mecvoo._codegen import lambdify
 from mecvoo.aircraft import bundled_aircraft, load_aircraft
 from mecvoo.atmosphere import isa, isa_expressions
 from mecvoo.controls import Doublet, Step, control_inputs, fly
@@ -163,17 +164,21 @@ def test_lift_and_drag_in_the_wind_frame():
 
 
 def test_the_symbolic_atmosphere_is_the_standard_one():
+    # compiled as the models compile it (constants printed exactly): within 2e-14 of isa()
+    # below 80 km (8.4e-15 measured; sympy's own lambdify, 15-digit constants: 2.4e-13)
     h = sp.Symbol("h")
     state = isa_expressions(h)
-    evaluate = sp.lambdify(h, [state.density, state.temperature, state.speed_of_sound], "math")
-    for height in np.linspace(-5000.0, 79000.0, 421):
+    outputs = [state.density, state.pressure, state.temperature, state.speed_of_sound]
+    evaluate = lambdify(h, outputs, "math")
+    for height in np.linspace(-5000.0, 79999.0, 851):
         reference = isa(float(height))
         values = evaluate(float(height))
         np.testing.assert_allclose(
             values,
-            [reference.density, reference.temperature, reference.speed_of_sound],
-            rtol=1e-12,
-        )
+            [reference.density, reference.pressure, reference.temperature,
+             reference.speed_of_sound],
+            rtol=2e-14,
+        )  # fmt: skip
 
 
 def test_the_equations_display_with_the_data_as_symbols():

@@ -494,10 +494,12 @@ def isa_expressions(h: Any) -> AtmosphereState:
 
     The same layers and formulas as :func:`isa` (module docstring), written as ``Piecewise``
     expressions over the geopotential height ``H = r0 h / (r0 + h)``, for equations of motion
-    that carry the atmosphere into compiled code (``lambdify``): evaluated at a number they
-    equal :func:`isa` within 1e-12 (relative; sympy regroups the sums) below 80 km (above,
-    the temperature is the molecular-scale one: the M/M0 correction of Table 8 is not
-    included). No range check: below -5 km and above 86 km the extreme layers are extended.
+    that carry the atmosphere into compiled code (``lambdify``): compiled as mecvoo's models
+    compile them, they equal :func:`isa` within 2e-14 (relative; sympy regroups the sums)
+    below 80 km (above, the temperature is the molecular-scale one: the M/M0 correction of
+    Table 8 is not included). sympy's own ``lambdify`` prints the constants with 15 digits and
+    loses more: the pressure's exponents up to 34 turn them into 2.4e-13.
+    No range check: below -5 km and above 86 km the extreme layers are extended.
 
     Parameters
     ----------
