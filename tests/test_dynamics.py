@@ -707,7 +707,11 @@ PARAMETERS = {"m": 1.0, "Ixx": 1.0, "Iyy": 2.0, "Izz": 3.0}
 
 @pytest.mark.parametrize("shape", [(13,), (3, 12), (11, 4)])
 def test_initial_state_of_the_wrong_shape(euler_model, shape):
-    with pytest.raises(ValueError, match=r"initial_state must have shape \(12, \.\.\.\)") as e:
+    with pytest.raises(
+        ValueError,
+        match=r"initial_state must be one value per state \(x_n, y_n, "
+        r"z_n, u, v, w, psi, theta, phi, p, q, r\): shape \(12, \.\.\.\)",
+    ) as e:
         simulate(euler_model, np.zeros(shape), 1.0, PARAMETERS)
     assert f"got shape {shape}" in str(e.value)
     assert "psi, theta, phi" in str(e.value)
@@ -719,10 +723,28 @@ def test_initial_state_of_the_wrong_shape(euler_model, shape):
         ({"Ixx": 1.0, "Iyy": 2.0, "Izz": 3.0}, r"must give \['m'\]"),
         ({"m": 1.0, "Ixx": 1.0}, r"must give \['Iyy', 'Izz'\]"),
         ({**PARAMETERS, "mass": 2.0, "Ixz ": 0.1}, r"unknown names \['Ixz ', 'mass'\]"),
-        (np.ones(7), r"array of shape \(8, \.\.\.\).*got shape \(7,\)"),
+        (np.ones(7), r"per parameter \(m, .*, g\): shape \(8, \.\.\.\), got shape \(7,\)"),
         ({**PARAMETERS, "m": np.ones(4)}, r"batch shape \(4,\) do not match the states' \(5,\)"),
+        (
+            {**PARAMETERS, "g": math.nan},
+            r"^parameters\['g'\] must be a number or an array of "
+            r"numbers: finite, got nan$",
+        ),
+        (
+            {**PARAMETERS, "m": np.ones(4), "Ixx": np.ones(3)},
+            r"must broadcast together, got m "
+            r"\(4,\), Ixx \(3,\)",
+        ),
     ],
-    ids=["missing-m", "missing-inertia", "unknown", "array-shape", "batch-shape"],
+    ids=[
+        "missing-m",
+        "missing-inertia",
+        "unknown",
+        "array-shape",
+        "batch-shape",
+        "nan-g",
+        "ragged",
+    ],
 )
 def test_bad_parameters(euler_model, parameters, message):
     with pytest.raises(ValueError, match=message):
@@ -751,11 +773,11 @@ def test_times_and_steps_are_checked_before_compiling(euler_model, t_final, dt, 
     [
         ({"m": 0.0}, "m must be a positive mass in kg, got 0.0"),
         ({"m": -5.0}, "m must be a positive mass"),
-        ({"m": math.nan}, "m must be a positive mass"),
+        ({"m": math.nan}, r"parameters\['m'\] must be a number .*: finite, got nan"),
         ({"Izz": 5.0}, "violates the triangle inequality"),  # Ixx + Iyy = 1 + 2 < 5
         ({"Ixz": 40.0}, "not positive definite"),
         ({"Ixx": -1.0}, "not positive definite"),
-        ({"Iyy": math.inf}, "inertia tensor must be finite"),
+        ({"Iyy": math.inf}, r"parameters\['Iyy'\] must be a number .*: finite, got inf"),
     ],
 )
 def test_impossible_mass_properties_are_rejected(euler_model, changes, message):

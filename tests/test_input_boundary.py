@@ -595,3 +595,64 @@ def test_wrong_kinds_are_type_errors_naming_the_parameter(name, parameter):
             assert caught.type is TypeError or isinstance(kind, Components), (
                 f"{label}: {caught.type.__name__}: {caught.value}"
             )
+
+
+# --- numeric arrays and numbers of the places that only compute ---------------------------------
+
+
+@pytest.mark.parametrize(
+    ("value", "shape", "error", "message"),
+    [
+        ([1.0, 2.0], (3,), ValueError,
+         r"^x must be an array of numbers: shape \(3,\), got shape \(2,\)$"),
+        (np.zeros(3), (12, ...), ValueError, r"shape \(12, \.\.\.\), got shape \(3,\)$"),
+        (np.zeros((2, 2)), (3, None), ValueError, r"shape \(3, n\), got shape \(2, 2\)$"),
+        (np.zeros((3, 2, 1)), (3, None), ValueError, r"got shape \(3, 2, 1\)$"),
+        (np.zeros(()), (3, ...), ValueError, r"got shape \(\)$"),
+        ([[1.0, 2.0], [3.0]], None, ValueError, r"nested sequences of equal lengths"),
+        ([[0.0, 1.0], [np.inf, 0.0]], None, ValueError, r"finite, got inf at index \(1, 0\)$"),
+        (np.array([0.0, np.nan], dtype=np.float16), (2,), ValueError, r"got nan at index 1$"),
+        ("1 2 3", None, TypeError, r"^x must be an array of numbers, got str '1 2 3'$"),
+        (None, None, TypeError, r"got None$"),
+        ({"a": 1.0}, None, TypeError, r"got dict"),
+        (sp.Matrix([1, 2, 3]), (3,), TypeError, r"got (Mutable)?DenseMatrix"),
+        ([1.0, "a"], None, TypeError, r"\(real numbers\), got \[1\.0, 'a'\]"),
+        ([1.0, sp.Symbol("a")], None, TypeError, r"\(real numbers\), got an array of dtype object"),
+        (print, None, TypeError, r"got builtin_function_or_method"),
+    ],
+)  # fmt: skip
+def test_a_bad_numeric_array_is_named_with_what_was_expected(value, shape, error, message):
+    from mecvoo._backend import finite_array
+
+    with pytest.raises(error, match=message):
+        finite_array(value, "x", "an array of numbers", shape)
+
+
+def test_a_numeric_array_comes_out_as_finite_float64_of_its_shape():
+    from mecvoo._backend import finite_array
+
+    batch = finite_array(np.arange(24, dtype=np.int32).reshape(12, 2), "x", "-", (12, ...))
+    assert batch.dtype == np.float64 and batch.shape == (12, 2) and batch[11, 1] == 23.0
+    assert finite_array(np.zeros(12), "x", "-", (12, ...)).shape == (12,)
+    exact = finite_array([sp.Rational(1, 3), sp.pi, 2], "x", "-", (3,))  # sympy numbers
+    assert exact.tolist() == [1 / 3, math.pi, 2.0]
+    single = finite_array(np.float32([0.1]), "x", "-", (None,))
+    assert single.dtype == np.float64 and single[0] == np.float64(np.float32(0.1))
+
+
+def test_one_number_of_a_numeric_place_is_a_float_or_an_error_naming_it():
+    step = mecvoo.dynamics.STEP
+    assert step.number(sp.Rational(1, 50), "dt") == 0.02
+    assert type(step.number(1, "dt")) is float and step.number(np.float32(0.5), "dt") == 0.5
+    assert step.number(np.array(0.25), "dt") == 0.25
+    with pytest.raises(TypeError, match=r"^dt must be a positive time step in seconds \(this is "
+                                        r"numeric\), got the sympy expression h$"):  # fmt: skip
+        step.number(sp.Symbol("h"), "dt")
+    with pytest.raises(TypeError, match=r"^dt must be .*: one number, got list \[0\.1\]$"):
+        step.number([0.1], "dt")
+    with pytest.raises(ValueError, match=r"^dt must be a positive time step in seconds, got 0\.0$"):
+        step.number(0.0, "dt")
+    array_kind = mecvoo._backend.REAL  # a kind that takes arrays still gives one number only
+    with pytest.raises(TypeError, match=r"^g must be a real number: one number, got ndarray"):
+        array_kind.number(np.ones(2), "g")
+    assert array_kind.number(np.float32(2.0), "g") == 2.0

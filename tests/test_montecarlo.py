@@ -147,6 +147,59 @@ def test_bad_studies_are_refused():
         study().run(10, client=3)
 
 
+@pytest.mark.parametrize(
+    ("changes", "error", "message"),
+    [
+        ({"t_final": float("nan")}, ValueError,
+         r"^t_final must be a positive duration in seconds, got nan$"),
+        ({"t_final": -1.0}, ValueError, r"t_final must be a positive duration .*, got -1\.0$"),
+        ({"t_final": "1"}, TypeError, r"t_final must be .* \(one number\), got str '1'"),
+        ({"t_final": np.array([1.0, 2.0])}, TypeError, r"t_final must be .*: one number"),
+        ({"dt": 0.0}, ValueError, r"^dt must be a positive time step in seconds, got 0\.0$"),
+        ({"dt": 0.3}, ValueError, r"whole number of steps, got \(1\.0 - 0\.0\) / 0\.3"),
+        ({"output_every": 0}, ValueError, r"^output_every must be a number of steps, got 0$"),
+        ({"output_every": 2.5}, TypeError, r"output_every must be .* \(an integer\), got 2\.5"),
+        ({"output_every": 3}, ValueError, r"whole divisor of the 50 steps, got 3$"),
+        ({"engine": "fast"}, ValueError, r"engine must be one of 'auto', 'numpy', 'numba'"),
+        ({"wind": (1.0, "a")}, TypeError, r"wind must be \(wind_n, wind_e\) in m/s \(real"),
+        ({"wind": (1.0, float("nan"))}, ValueError, r"wind must .*: finite, got nan at index 1"),
+        ({"wind": (1.0, 2.0, 0.0)}, ValueError, r"wind must .*: shape \(2,\), got shape \(3,\)"),
+        ({"state": STATE[:11]}, ValueError,
+         r"state must be one value per state \(x_n, .*, r\): shape \(12,\), got shape \(11,\)"),
+        ({"state": np.tile(STATE[:, None], 3)}, ValueError, r"got shape \(12, 3\)"),
+        ({"state": [*STATE[:7], np.inf, *STATE[8:]]}, ValueError,
+         r"state must be .*: finite, got inf at index 7"),
+        ({"parameters": PARAMETERS[:7]}, ValueError, r"shape \(8, \.\.\.\), got shape \(7,\)"),
+        ({"parameters": {"m": 1000.0, "Ixx": 1200.0, "Iyy": 1800.0, "Izz": 2600.0, "g": None}},
+         TypeError, r"parameters\['g'\] must be a number or an array of numbers, got None"),
+        ({"inputs": [*INPUTS[:5], float("nan")]}, ValueError,
+         r"inputs must be one value per input \(X, Y, Z, L, M, N\): finite, got nan at index 5"),
+    ],
+)  # fmt: skip
+def test_a_study_s_settings_are_checked_when_it_is_made(changes, error, message):
+    arguments = dict(state=STATE, t_final=1.0, parameters=PARAMETERS, inputs=INPUTS, dt=0.02,
+                     output_every=5, engine="numpy")  # fmt: skip
+    arguments.update(changes)
+    with pytest.raises(error, match=message):
+        MonteCarlo(rigid_body("euler"), **arguments)
+
+
+def test_a_study_keeps_its_settings_as_the_numbers_it_flies_with():
+    import sympy as sp
+
+    by_name = dict(zip(rigid_body("euler").parameter_names, PARAMETERS, strict=True))
+    s = MonteCarlo(rigid_body("euler"), STATE.tolist(), 1, by_name, INPUTS, dt=sp.Rational(1, 50),
+                   output_every=np.int64(5), outputs="theta",
+                   engine="NumPy", wind=[0, 0])  # fmt: skip
+    settings = (s.t_final, s.dt, s.output_every, s.engine, s.outputs)
+    assert settings == (1.0, 0.02, 5, "numpy", ("theta",))
+    assert type(s.t_final) is float and type(s.dt) is float and type(s.output_every) is int
+    np.testing.assert_array_equal(s.parameters, PARAMETERS)  # a dict by name, as simulate's
+    same = MonteCarlo(rigid_body("euler"), STATE, 1.0, PARAMETERS, INPUTS, dt=0.02,
+                      output_every=5, outputs=("theta",), engine="numpy")  # fmt: skip
+    assert_same(s.run(20), same.run(20))
+
+
 def test_a_study_on_the_cluster_equals_the_local_study_bit_for_bit(client):
     s = study(engine="numba")
     local = s.run(400, chunk_size=128)

@@ -38,6 +38,7 @@ from mecvoo._backend import (
     Integer,
     Real,
     accepts,
+    finite_array,
 )
 from mecvoo._codegen import lambdify
 from mecvoo.errors import ValidityWarning
@@ -287,67 +288,45 @@ class Simulation:
 
 
 def _state_array(initial_state: Any, names: tuple[str, ...]) -> np.ndarray:
-    try:
-        state = np.array(initial_state, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(
-            f"initial_state must be an array of numbers of shape ({len(names)}, ...), "
-            f"got {initial_state!r}"
-        ) from None
-    if state.shape[:1] != (len(names),):
-        raise ValueError(
-            f"initial_state must have shape ({len(names)}, ...) for the states {', '.join(names)}, "
-            f"got shape {state.shape}"
-        )
-    if not np.isfinite(state).all():
-        raise ValueError(f"initial_state must be finite, got {state.tolist()}")
-    return state
+    """The initial state of one body (n_states,) or a batch (n_states, ...), finite floats."""
+    described = f"one value per state ({', '.join(names)})"
+    return np.array(finite_array(initial_state, "initial_state", described, (len(names), ...)))
+
+
+#: Rigid-body parameters a dict may leave out, when the model has no defaults of its own.
+_RIGID_BODY_DEFAULTS = {"Ixy": 0.0, "Ixz": 0.0, "Iyz": 0.0, "g": 9.80665}
 
 
 def _parameter_array(parameters: Any, names: tuple[str, ...], defaults=None) -> np.ndarray:
+    """The parameters (n_parameters, ...) as finite floats: an array in the model's order, a
+    dict by name (the names left out take the model's ``defaults``, or for a rigid body
+    zero products of inertia and standard gravity), or None for the defaults."""
     if parameters is None:
         if defaults is None:
             raise ValueError(f"parameters must be given for this model ({', '.join(names)})")
-        return np.array(defaults, dtype=float)
-    if isinstance(parameters, dict) and defaults is not None:
-        unknown = set(parameters) - set(names)
-        if unknown:
-            raise ValueError(f"parameters has unknown names {sorted(unknown)}; expected {names}")
-        values = dict(zip(names, np.asarray(defaults, dtype=float), strict=True))
-        values.update(parameters)
-        parameters = [values[name] for name in names]
-    if not isinstance(parameters, dict):
-        try:
-            parameters = np.asarray(parameters, dtype=float)
-        except (TypeError, ValueError):
-            raise TypeError(
-                f"parameters must be a dict of numbers or an array of shape ({len(names)}, ...), "
-                f"got {parameters!r}"
-            ) from None
+        return finite_array(defaults, "the model's default_parameters", "one value per "
+                            f"parameter ({', '.join(names)})", (len(names),))  # fmt: skip
     if isinstance(parameters, dict):
         unknown = set(parameters) - set(names)
         if unknown:
             raise ValueError(f"parameters has unknown names {sorted(unknown)}; expected {names}")
-        missing = [name for name in ("m", "Ixx", "Iyy", "Izz") if name not in parameters]
+        given = dict(zip(names, defaults, strict=True)) if defaults is not None else dict(
+            _RIGID_BODY_DEFAULTS)  # fmt: skip
+        given.update(parameters)
+        missing = [name for name in names if name not in given]
         if missing:
             raise ValueError(f"parameters must give {missing}")
-        defaults = {"Ixy": 0.0, "Ixz": 0.0, "Iyz": 0.0, "g": 9.80665}
-        values = []
-        for name in names:
-            try:
-                values.append(np.asarray(parameters.get(name, defaults.get(name)), dtype=float))
-            except (TypeError, ValueError):
-                raise TypeError(
-                    f"parameters[{name!r}] must be a number or an array, got {parameters[name]!r}"
-                ) from None
-        return np.array(np.broadcast_arrays(*values))
-    array = np.asarray(parameters, dtype=float)
-    if array.shape[:1] != (len(names),):
-        raise ValueError(
-            f"parameters must be a dict or an array of shape ({len(names)}, ...) in the order "
-            f"{names}, got shape {array.shape}"
-        )
-    return array
+        values = [finite_array(given[name], f"parameters[{name!r}]", "a number or an array of "
+                               "numbers") for name in names]  # fmt: skip
+        try:
+            return np.array(np.broadcast_arrays(*values))
+        except ValueError:
+            shapes = ", ".join(f"{name} {v.shape}" for name, v in zip(names, values, strict=True))
+            raise ValueError(
+                f"parameters: the values must broadcast together, got {shapes}"
+            ) from None
+    described = f"a dict by name or one value per parameter ({', '.join(names)})"
+    return finite_array(parameters, "parameters", described, (len(names), ...))
 
 
 def _check_mass_properties(params: np.ndarray, names: tuple[str, ...]) -> None:
@@ -392,7 +371,7 @@ def _mass_verdict(components: np.ndarray) -> tuple[str | None, str | None]:
     def where(k: int) -> str:
         return f" (body {k})" if mass.size > 1 else ""
 
-    bad = ~(mass > 0) | ~np.isfinite(mass)
+    bad = ~(mass > 0)  # (the parameters are finite: _parameter_array)
     if bad.any():
         k = int(np.argmax(bad))
         mass_text = f"{float(mass[k])!r}{where(k)}"
@@ -403,11 +382,6 @@ def _mass_verdict(components: np.ndarray) -> tuple[str | None, str | None]:
          np.stack([-ixz, -iyz, izz], -1)],
         axis=-2,
     )  # fmt: skip
-    finite = np.isfinite(tensor).all(axis=(1, 2))
-    if not finite.all():
-        k = int(np.argmax(~finite))
-        return (f"parameters: the inertia tensor must be finite, got {tensor[k].tolist()}"
-                f"{where(k)}"), None  # fmt: skip
     principal = np.linalg.eigvalsh(tensor)  # ascending
     not_definite = principal[:, 0] <= 0
     # I1 + I2 - I3 relative to I3: negative is impossible; slightly negative is what rounded
@@ -488,6 +462,8 @@ def _step_count(t0: float, t_final: float, dt: float) -> int:
 TIME = Real("a finite time in seconds", finite=True, array=False)
 STEP = Real("a positive time step in seconds", low=0.0, open_low=True, finite=True, array=False)
 TOLERANCE = Real("a positive tolerance", low=0.0, open_low=True, finite=True, array=False)
+STEPS = Integer("a number of steps", low=1)
+ENGINE = Choice("auto", "numpy", "numba")
 
 
 def _inputs_argument(inputs: Any, name: str) -> Any:
@@ -529,8 +505,8 @@ def _method_argument(method: Any, name: str) -> str:
     dt=STEP,
     method=Custom(_method_argument, "'rk4' or a solve_ivp method", "rk4"),
     t0=TIME,
-    output_every=Integer("a number of steps", low=1),
-    engine=Choice("auto", "numpy", "numba"),
+    output_every=STEPS,
+    engine=ENGINE,
     rtol=TOLERANCE,
     atol=TOLERANCE,
 )

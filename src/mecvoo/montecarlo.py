@@ -35,11 +35,18 @@ from functools import cached_property
 from typing import Any
 
 import numpy as np
-import sympy as sp
 
-from mecvoo._backend import ANY, Integer, Real, accepts
+from mecvoo._backend import ANY, Integer, Real, accepts, finite_array
 from mecvoo._codegen import lambdify
-from mecvoo.dynamics import CompiledModel, simulate
+from mecvoo.dynamics import (
+    ENGINE,
+    STEP,
+    STEPS,
+    CompiledModel,
+    _parameter_array,
+    _step_count,
+    simulate,
+)
 from mecvoo.rotations import dcm_from_euler
 
 __all__ = ["MonteCarlo", "MonteCarloResult", "Normal", "StudyError", "Uniform"]
@@ -51,6 +58,9 @@ CHUNK = 1024
 #: The kinds of run()'s counts and of the study's seed (the package's validation layer).
 FLIGHTS = Integer("a number of flights (1 or more)", low=1)
 SEED = Integer("a random seed")
+#: The kind of a study's duration (its time step and engine are simulate()'s kinds).
+DURATION = Real("a positive duration in seconds", low=0.0, open_low=True, finite=True,
+                array=False, example=10.0)  # fmt: skip
 #: The wind components a study can disperse or set [m/s], NED.
 WIND = ("wind_n", "wind_e")
 
@@ -105,9 +115,7 @@ _DRAW_SPREAD = Real(
 def _check_number(name: str, value: Any, positive: bool = False) -> None:
     """The package's checks of a draw's number (one value, finite, positive if ``positive``);
     errors name the parameter and the value."""
-    normal, _ = (_DRAW_SPREAD if positive else _DRAW_NUMBER).normalise(value, name)
-    if isinstance(normal, sp.Basic) and normal.free_symbols:
-        raise TypeError(f"{name} must be a number, got the expression {value!r}")
+    (_DRAW_SPREAD if positive else _DRAW_NUMBER).number(value, name)
 
 
 # --- the model with its inputs held constant ------------------------------------------------------
@@ -326,33 +334,18 @@ class MonteCarlo:
         set_ = object.__setattr__
         set_(self, "_recipe", _recipe(model))
         names = model.state_names
-        state = np.array(self.state, dtype=float)
-        if state.shape != (len(names),):
-            raise ValueError(f"state must have shape ({len(names)},) for the states "
-                             f"{', '.join(names)}, got shape {state.shape}")  # fmt: skip
-        parameters = self.parameters
-        if parameters is None:
-            parameters = getattr(model, "default_parameters", None)
-            if parameters is None:
-                raise ValueError("parameters must be given for this model "
-                                 f"({', '.join(model.parameter_names)})")  # fmt: skip
-        parameters = np.array(parameters, dtype=float)
-        if parameters.shape != (len(model.parameters),):
-            raise ValueError(f"parameters must have shape ({len(model.parameters)},), "
-                             f"got shape {parameters.shape}")  # fmt: skip
+        state = finite_array(self.state, "state", f"one value per state ({', '.join(names)})",
+                             (len(names),))  # fmt: skip
+        parameters = _parameter_array(self.parameters, model.parameter_names,
+                                      getattr(model, "default_parameters", None))  # fmt: skip
+        parameters = finite_array(parameters, "parameters", "one value per parameter "
+                                  f"({', '.join(model.parameter_names)})",
+                                  (len(model.parameters),))  # fmt: skip
         input_names = tuple(str(s) for s in model.inputs)
         inputs = np.zeros(len(input_names)) if self.inputs is None else self.inputs
-        inputs = np.array(inputs, dtype=float)
-        if inputs.shape != (len(input_names),):
-            raise ValueError(f"inputs must have shape ({len(input_names)},) for "
-                             f"{', '.join(input_names)}, got shape {inputs.shape}")  # fmt: skip
-        wind = np.array(self.wind, dtype=float)
-        if wind.shape != (2,) or not np.isfinite(wind).all():
-            raise ValueError(f"wind must be two finite numbers (wind_n, wind_e) in m/s, "
-                             f"got {self.wind!r}")  # fmt: skip
-        for what, values in (("state", state), ("parameters", parameters), ("inputs", inputs)):
-            if not np.isfinite(values).all():
-                raise ValueError(f"{what} must be finite, got {values.tolist()}")
+        inputs = finite_array(inputs, "inputs", f"one value per input ({', '.join(input_names)})",
+                              (len(input_names),))  # fmt: skip
+        wind = finite_array(self.wind, "wind", "(wind_n, wind_e) in m/s", (2,))
         known = (*names, *model.parameter_names, *input_names, *WIND)
         for name, distribution in self.dispersions.items():
             if name not in known:
@@ -361,29 +354,30 @@ class MonteCarlo:
             if not isinstance(distribution, (Normal, Uniform)):
                 raise TypeError(f"dispersions[{name!r}] must be a Normal or a Uniform, got "
                                 f"{distribution!r}")  # fmt: skip
-        outputs = tuple(names if self.outputs is None else self.outputs)
+        outputs = self.outputs
+        outputs = tuple(names if outputs is None else (outputs,) if isinstance(outputs, str)
+                        else outputs)  # fmt: skip
         for name in outputs:
             if name not in names:
                 raise ValueError(f"outputs: no state named {name!r}; the states are "
                                  f"{', '.join(names)}")  # fmt: skip
-        seed, _ = SEED.normalise(self.seed, "seed")
         if "theta" not in names:
             if wind.any() or any(name in WIND for name in self.dispersions):
                 raise ValueError("a wind needs a flat-Earth model with Euler angles")
-        set_(self, "state", state)
-        set_(self, "parameters", parameters)
-        set_(self, "inputs", inputs)
-        set_(self, "wind", wind)
-        set_(self, "outputs", outputs)
-        set_(self, "dispersions", dict(self.dispersions))
-        set_(self, "seed", seed)
-        steps = round(self.t_final / self.dt)
-        if not (steps >= 1 and abs(steps * self.dt - self.t_final) <= 1e-9 * self.t_final):
-            raise ValueError(f"t_final / dt must be a positive whole number of steps, got "
-                             f"{self.t_final} / {self.dt}")  # fmt: skip
-        if steps % self.output_every:
-            raise ValueError(f"output_every must divide the {steps} steps, got "
-                             f"{self.output_every}")  # fmt: skip
+        t_final = DURATION.number(self.t_final, "t_final")
+        dt = STEP.number(self.dt, "dt")
+        steps = _step_count(0.0, t_final, dt)
+        output_every, _ = STEPS.normalise(self.output_every, "output_every")
+        if steps % output_every:
+            raise ValueError(f"output_every must be a positive whole divisor of the {steps} "
+                             f"steps, got {output_every}")  # fmt: skip
+        for field_name, value in (
+            ("state", state), ("parameters", parameters), ("inputs", inputs), ("wind", wind),
+            ("outputs", outputs), ("dispersions", dict(self.dispersions)),
+            ("seed", SEED.normalise(self.seed, "seed")[0]), ("t_final", t_final), ("dt", dt),
+            ("output_every", output_every), ("engine", ENGINE.normalise(self.engine, "engine")[0]),
+        ):  # fmt: skip
+            set_(self, field_name, value)
 
     @classmethod
     def from_trim(cls, trim: Any, t_final: float, **options: Any) -> MonteCarlo:

@@ -139,8 +139,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from mecvoo._backend import ANY, FLAG, Custom, Integer, Real, accepts
-from mecvoo._backend.arguments import SYMBOL
+from mecvoo._backend import ANY, FLAG, Custom, Integer, Real, accepts, finite_array
 from mecvoo.errors import ValidityWarning
 
 __all__ = [
@@ -205,28 +204,12 @@ def _real(value, name: str, unit: str, positive: bool = False) -> float:
     """One real number as a float (finite; positive if asked), by the package's kinds:
     numbers, 0-d arrays and sympy numbers without free symbols (``rad(5)`` is ``pi/36``);
     a string, None or a symbol is a TypeError."""
-    number, flags = _real_kind(unit, positive).normalise(value, name)
-    if flags & SYMBOL:
-        raise TypeError(f"{name} must be a real number [{unit}], got the symbolic {value!r}")
-    return float(number)
+    return _real_kind(unit, positive).number(value, name)
 
 
 def _array(value, name: str, shape: tuple[int | None, ...]) -> np.ndarray:
-    """Float array of the given shape (None: any length), finite, or a ValueError naming it."""
-    if isinstance(value, str) or value is None:
-        raise TypeError(f"{name} must be an array of numbers, got {type(value).__name__}")
-    try:
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as error:
-        raise TypeError(f"{name} must be an array of numbers, got {value!r}") from error
-    if array.ndim != len(shape) or any(
-        want is not None and have != want for have, want in zip(array.shape, shape, strict=True)
-    ):
-        expected = "(" + ", ".join("n" if s is None else str(s) for s in shape) + ")"
-        raise ValueError(f"{name} must have shape {expected}, got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got {array!r}")
-    return array
+    """Float array of the given shape (None: any length), finite, or an error naming it."""
+    return finite_array(value, name, "an array of numbers", shape)
 
 
 _COUNT = Integer("an integer of at least 1", low=1)

@@ -30,6 +30,7 @@ from mecvoo._backend.arguments import (
     Optional,
     Real,
     accepts,
+    finite_array,
     world,
 )
 from mecvoo._backend.namespaces import (
@@ -75,6 +76,7 @@ __all__ = [
     "_is_lazy_array",
     "accepts",
     "components",
+    "finite_array",
     "matrix_entries",
     "namespace",
     "scalar_argument",

@@ -34,7 +34,7 @@ from __future__ import annotations
 import inspect
 import math as _math
 import numbers
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from copy import copy
 from dataclasses import fields, is_dataclass
 from functools import update_wrapper
@@ -69,6 +69,7 @@ __all__ = [
     "Optional",
     "Real",
     "accepts",
+    "finite_array",
     "world",
 ]
 
@@ -313,6 +314,21 @@ class Real(Kind):
             return float(value)
         return value
 
+    def number(self, value: Any, name: str) -> float:
+        """``value`` checked as one number of this kind and returned as a float, for a place
+        that only computes (a study's time step, a lattice's flight condition, a draw's
+        spread). Python and numpy numbers, 0-d arrays and sympy numbers (``rad(5)``) count;
+        an array or a symbolic expression is a ``TypeError`` naming ``name``."""
+        normal, flags = self.normalise(value, name)
+        if flags & SYMBOL:
+            raise TypeError(
+                f"{name} must be {self.description} (this is numeric), got the sympy "
+                f"expression {value}"
+            )
+        if flags & ARRAY and np.ndim(normal) != 0:
+            raise TypeError(f"{name} must be {self.description}: one number, got {_got(value)}")
+        return float(normal)
+
     def as_array(self, value: Any) -> Any:
         return np.array(value) if type(value) is float and self.array else value
 
@@ -367,6 +383,55 @@ def _float_lazy(value: Any, name: str, description: str) -> Any:
     if dtype.kind != "f":
         raise TypeError(f"{name} must be {description} (real numbers), got dtype {dtype}")
     return value
+
+
+def finite_array(value: Any, name: str, description: str, shape: tuple | None = None) -> np.ndarray:
+    """``value`` as a float64 array of finite numbers: the package's check of a numeric array
+    that has no symbolic form (a state vector, a lattice's points, a time grid).
+
+    ``shape`` is the expected shape, one entry per axis: an int, ``None`` for any length, and
+    a last ``...`` for any further (batch) axes, as in ``(12, ...)``. A string, None, a
+    mapping, a sympy object or anything that is not an array of real numbers is a
+    ``TypeError``; ragged sequences, another shape or an entry that is NaN or infinite is a
+    ``ValueError`` naming ``name``, what was expected and the first bad index.
+    """
+    if isinstance(value, (str, bytes, Mapping, sp.Basic, MatrixBase)) or value is None:
+        raise TypeError(f"{name} must be {description}, got {_got(value)}")
+    try:
+        array = np.asarray(value)
+    except ValueError:
+        raise ValueError(
+            f"{name} must be {description}: nested sequences of equal lengths, got "
+            f"{_describe(value)}"
+        ) from None
+    if array.dtype.kind == "O" and array.ndim == 0:  # not a number at all (a function, ...)
+        raise TypeError(f"{name} must be {description}, got {_got(value)}")
+    if array.dtype.kind in "USV":
+        raise TypeError(f"{name} must be {description} (real numbers), got {_describe(value)}")
+    array = np.asarray(_float_array(array, name, description), dtype=np.float64)
+    if shape is not None and not _has_shape(array.shape, shape):
+        expected = ", ".join(
+            "n" if n is None else "..." if n is Ellipsis else str(n) for n in shape
+        )
+        expected = f"({expected},)" if len(shape) == 1 else f"({expected})"
+        raise ValueError(f"{name} must be {description}: shape {expected}, got shape {array.shape}")
+    bad = ~np.isfinite(array)
+    if bad.any():
+        index = tuple(int(i) for i in np.unravel_index(int(np.argmax(bad)), array.shape))
+        where = f" {_index_text(index)}" if index else ""
+        raise ValueError(
+            f"{name} must be {description}: finite, got {array[bad][0].item()!r}{where}"
+        )
+    return array
+
+
+def _has_shape(shape: tuple[int, ...], expected: tuple) -> bool:
+    """Whether ``shape`` is ``expected``: ints, None for any length, a last ``...`` for any
+    further axes."""
+    fixed = expected[:-1] if expected and expected[-1] is Ellipsis else expected
+    if len(shape) < len(fixed) or (len(fixed) == len(expected) and len(shape) != len(fixed)):
+        return False
+    return all(want is None or have == want for have, want in zip(shape, fixed, strict=False))
 
 
 def _angle_hint(value: float) -> tuple[str, str]:

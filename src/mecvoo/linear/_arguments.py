@@ -17,10 +17,9 @@ from typing import Any
 
 import numpy as np
 import sympy as sp
-from sympy.matrices import MatrixBase
 
-from mecvoo._backend import Instance, Kind, Real
-from mecvoo._backend.arguments import SYMBOL, _got
+from mecvoo._backend import Instance, Kind, Real, finite_array
+from mecvoo._backend.arguments import _got
 from mecvoo.linear.model import LinearModel
 
 __all__ = [
@@ -30,7 +29,6 @@ __all__ = [
     "NAME",
     "NUMERIC_MODEL",
     "TIMES",
-    "finite_number",
     "free_symbols",
 ]
 
@@ -76,47 +74,7 @@ NUMERIC_MODEL = _Model(numeric=True)
 NAME = Instance(str, "a name (str)", example="delta_e")
 
 #: One finite number; a sympy number is taken as its float, a symbol is a TypeError.
-_FINITE = Real("a finite number", finite=True, array=False, example=0.0)
-
-
-def finite_number(value: Any, name: str) -> float:
-    """``value`` as a finite float: TypeError (wrong kind, a symbol) or ValueError naming
-    ``name``. Python and numpy numbers, bools (0 and 1), 0-d arrays and sympy numbers."""
-    number, flags = _FINITE.normalise(value, name)
-    if flags & SYMBOL:
-        raise TypeError(
-            f"{name} must be a finite number (this is numeric), got the sympy expression {value}"
-        )
-    return float(number)
-
-
-def _finite_array(value: Any, name: str, description: str) -> np.ndarray:
-    """An array of finite floats (float64): TypeError for non-numbers, ValueError naming the
-    first non-finite entry."""
-    if isinstance(value, (str, bytes, Mapping, sp.Basic, MatrixBase)) or value is None:
-        raise TypeError(f"{name} must be {description}, got {_got(value)}")
-    try:
-        array = np.asarray(value)
-    except ValueError:  # ragged nested sequences
-        raise ValueError(
-            f"{name} must be {description}: nested sequences of equal lengths, got {_got(value)}"
-        ) from None
-    if array.dtype.kind not in "iubf":
-        try:
-            array = array.astype(np.float64) if array.dtype.kind == "O" else None
-        except (TypeError, ValueError):
-            array = None
-        if array is None:
-            raise TypeError(f"{name} must be {description} (real numbers), got {_got(value)}")
-    array = np.asarray(array, dtype=np.float64)
-    bad = ~np.isfinite(array)
-    if bad.any():
-        index = tuple(int(i) for i in np.unravel_index(int(np.argmax(bad)), array.shape))
-        where = f" at index {index[0] if len(index) == 1 else index}" if index else ""
-        raise ValueError(
-            f"{name} must be {description}: finite, got {array[bad][0].item()!r}{where}"
-        )
-    return array
+_FINITE_NUMBER = Real("a finite number", finite=True, array=False, example=0.0)
 
 
 def _check_keys(value: Mapping, name: str, description: str, what: str) -> None:
@@ -141,7 +99,7 @@ class _Times(Kind):
         description = self.description
         if not isinstance(value, (np.ndarray, list, tuple)) and not hasattr(value, "__array__"):
             raise TypeError(f"{name} must be {description}, got {_got(value)}")
-        t = _finite_array(value, name, description)
+        t = finite_array(value, name, description)
         if t.ndim != 1 or len(t) < 2:
             raise ValueError(f"{name} must be {description}, got an array of shape {t.shape}")
         steps = np.diff(t)
@@ -182,11 +140,13 @@ class _InitialState(Kind):
                     "given; for the state at rest pass zeros)"
                 )
             _check_keys(value, name, self.description, "state")
-            values = {key: finite_number(item, f"{name}[{key!r}]") for key, item in value.items()}
+            values = {
+                key: _FINITE_NUMBER.number(item, f"{name}[{key!r}]") for key, item in value.items()
+            }
             return values, 0
         if not isinstance(value, (np.ndarray, list, tuple)):
             raise TypeError(f"{name} must be {self.description}, got {_got(value)}")
-        x0 = _finite_array(value, name, self.description)
+        x0 = finite_array(value, name, self.description)
         if x0.ndim != 1:
             raise ValueError(f"{name} must be {self.description}, got an array of shape {x0.shape}")
         return x0, 0
@@ -212,11 +172,11 @@ class _Inputs(Kind):
                 if callable(item):
                     values[key] = item
                 else:
-                    values[key] = _finite_array(
+                    values[key] = finite_array(
                         item, f"{name}[{key!r}]", "a number or an array over t (finite)"
                     )
             return values, 0
-        return _finite_array(value, name, self.description), 0
+        return finite_array(value, name, self.description), 0
 
 
 INPUTS = _Inputs()
