@@ -709,11 +709,11 @@ PARAMETERS = {"m": 1.0, "Ixx": 1.0, "Iyy": 2.0, "Izz": 3.0}
 def test_initial_state_of_the_wrong_shape(euler_model, shape):
     with pytest.raises(
         ValueError,
-        match=r"initial_state must be one value per state \(x_n, y_n, "
-        r"z_n, u, v, w, psi, theta, phi, p, q, r\): shape \(12, \.\.\.\)",
+        match=r"initial_state must have shape \(12, \.\.\.\) \(one value per state \(x_n, y_n, "
+        r"z_n, u, v, w, psi, theta, phi, p, q, r\)\), got an array of shape",
     ) as e:
         simulate(euler_model, np.zeros(shape), 1.0, PARAMETERS)
-    assert f"got shape {shape}" in str(e.value)
+    assert f"got an array of shape {shape}" in str(e.value)
     assert "psi, theta, phi" in str(e.value)
 
 
@@ -723,7 +723,10 @@ def test_initial_state_of_the_wrong_shape(euler_model, shape):
         ({"Ixx": 1.0, "Iyy": 2.0, "Izz": 3.0}, r"must give \['m'\]"),
         ({"m": 1.0, "Ixx": 1.0}, r"must give \['Iyy', 'Izz'\]"),
         ({**PARAMETERS, "mass": 2.0, "Ixz ": 0.1}, r"unknown names \['Ixz ', 'mass'\]"),
-        (np.ones(7), r"per parameter \(m, .*, g\): shape \(8, \.\.\.\), got shape \(7,\)"),
+        (
+            np.ones(7),
+            r"shape \(8, \.\.\.\) \(.* per parameter \(m, .*, g\)\), got an array of shape \(7,\)",
+        ),
         ({**PARAMETERS, "m": np.ones(4)}, r"batch shape \(4,\) do not match the states' \(5,\)"),
         (
             {**PARAMETERS, "g": math.nan},

@@ -767,7 +767,9 @@ def test_flight_test_input_errors():
         neutral_point_from_trim(CL, delta[:-1], hs)
     with pytest.raises(ValueError, match=r"h_cg must be a position as a fraction.*percentage"):
         neutral_point_from_trim(CL, delta, hs * 100)
-    with pytest.raises(ValueError, match="delta_trim must be finite"):
+    with pytest.raises(
+        ValueError, match=r"delta_trim must be a 1-d array of numbers: finite, got nan at index"
+    ):
         neutral_point_from_trim(CL, np.where(CL > 1, np.nan, delta), hs)
 
 

@@ -190,11 +190,11 @@ def test_twist_is_a_nose_up_incidence():
     ("change", "error", "message"),
     [
         ({"leading_edges": np.zeros((2, 2))}, ValueError,
-         r"leading_edges must be an array of numbers: shape \(3, n\), got shape \(2, 2\)"),
+         r"leading_edges must have shape \(3, n\) \(an array of numbers\), .* \(2, 2\)"),
         ({"chords": np.array([1.0, -1.0])}, ValueError, "chords must be >= 0"),
         ({"chords": np.array([0.0, 0.0])}, ValueError, "zero at both ends"),
         ({"twists": np.zeros(3)}, ValueError,
-         r"twists must be an array of numbers: shape \(2,\), got shape \(3,\)"),
+         r"twists must have shape \(2,\) \(an array of numbers\), got an array of shape \(3,\)"),
         ({"chords": np.array([1.0, math.nan])}, ValueError,
          "chords must be an array of numbers: finite, got nan at index 1"),
         ({"leading_edges": np.array([[0.0, 1.0], [1.0, 1.0], [0.0, 0.0]])}, ValueError,
@@ -222,7 +222,9 @@ def test_solver_rejects_bad_input():
     good = rectangle_reference(4.0, 1.0)
     with pytest.raises(ValueError, match=r"reference.area must be a positive"):
         vlm.solve(surface, vlm.Reference(0.0, 4.0, 1.0))
-    with pytest.raises(ValueError, match=r"reference.point must be .*: shape \(3,\), got shape"):
+    with pytest.raises(
+        ValueError, match=r"reference.point must have shape \(3,\) \(an array of numbers\), got"
+    ):
         vlm.solve(surface, vlm.Reference(4.0, 4.0, 1.0, (0.0, 0.0)))
     with pytest.raises(TypeError, match=r"reference must be a vlm\.Reference"):
         vlm.solve(surface, (4.0, 4.0, 1.0))

@@ -414,7 +414,10 @@ def finite_array(value: Any, name: str, description: str, shape: tuple | None = 
             "n" if n is None else "..." if n is Ellipsis else str(n) for n in shape
         )
         expected = f"({expected},)" if len(shape) == 1 else f"({expected})"
-        raise ValueError(f"{name} must be {description}: shape {expected}, got shape {array.shape}")
+        raise ValueError(
+            f"{name} must have shape {expected} ({description}), got an array of shape "
+            f"{array.shape}"
+        )
     bad = ~np.isfinite(array)
     if bad.any():
         index = tuple(int(i) for i in np.unravel_index(int(np.argmax(bad)), array.shape))

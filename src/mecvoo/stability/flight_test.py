@@ -12,7 +12,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from mecvoo._aero import CHORD, MAC_FRACTION, STATION
-from mecvoo._backend import FLAG, Optional, Real, accepts
+from mecvoo._backend import FLAG, Optional, Real, accepts, finite_array
 
 __all__ = ["NeutralPointFit", "neutral_point_from_trim"]
 
@@ -144,12 +144,7 @@ def neutral_point_from_trim(
 
 
 def _vector(values: Any, name: str) -> np.ndarray:
-    array = np.asarray(values, dtype=float)
-    if array.ndim != 1:
-        raise ValueError(f"{name} must be a 1-d array, got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got {array[~np.isfinite(array)][0]!r}")
-    return array
+    return finite_array(values, name, "a 1-d array of numbers", (None,))
 
 
 def _cg_positions(h_cg, x_cg, x_mac_le, c) -> tuple[np.ndarray, str]:
