@@ -298,8 +298,9 @@ class MonteCarlo:
         The nominal initial state.
     t_final : float
         Duration [s] of every flight (from t0 = 0).
-    parameters : array (n_parameters,), optional
-        Nominal parameters (default: the model's ``default_parameters``).
+    parameters : array (n_parameters,) or dict, optional
+        Nominal parameters, in the model's order or by name as for
+        :func:`~mecvoo.dynamics.simulate` (default: the model's ``default_parameters``).
     inputs : array (n_inputs,), optional
         The model's inputs (controls of an aircraft, force and moment of a rigid body), held
         constant through each flight at their nominal or dispersed values (default zero).
@@ -308,12 +309,19 @@ class MonteCarlo:
         order of the mapping is part of the study (the draws are taken in that order).
     wind : (wind_n, wind_e) [m/s]
         The nominal constant wind in NED (see the module docstring).
-    outputs : names of states to keep (default: all)
+    outputs : names of states to keep, or one name (default: all)
     dt : RK4 step [s]
     output_every : keep every k-th step of the histories' statistics
     seed : int
         Seed of the draws (numpy's ``SeedSequence``).
     engine : "auto", "numba" or "numpy", as :func:`mecvoo.dynamics.simulate`
+
+    Raises
+    ------
+    TypeError, ValueError
+        When the study is made, for any setting of the wrong kind, shape or range (a
+        duration that is not positive, steps that do not divide it, a name that the model
+        does not have), naming the setting and the value.
     """
 
     model: Any
