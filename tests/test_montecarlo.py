@@ -195,6 +195,10 @@ def test_a_study_keeps_its_settings_as_the_numbers_it_flies_with():
     assert settings == (1.0, 0.02, 5, "numpy", ("theta",))
     assert type(s.t_final) is float and type(s.dt) is float and type(s.output_every) is int
     np.testing.assert_array_equal(s.parameters, PARAMETERS)  # a dict by name, as simulate's
+    state = STATE.copy()
+    kept = MonteCarlo(rigid_body("euler"), state, 1.0, PARAMETERS, INPUTS, dt=0.02)
+    state[3] = 0.0  # the caller's array changes afterwards: the study does not
+    assert kept.state[3] == STATE[3]
     same = MonteCarlo(rigid_body("euler"), STATE, 1.0, PARAMETERS, INPUTS, dt=0.02,
                       output_every=5, outputs=("theta",), engine="numpy")  # fmt: skip
     assert_same(s.run(20), same.run(20))

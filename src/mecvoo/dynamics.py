@@ -22,7 +22,7 @@ and the full inertia tensor ``I = [[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, 
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from typing import Any
@@ -306,7 +306,7 @@ def _parameter_array(parameters: Any, names: tuple[str, ...], defaults=None) -> 
             raise ValueError(f"parameters must be given for this model ({', '.join(names)})")
         return finite_array(defaults, "the model's default_parameters", "one value per "
                             f"parameter ({', '.join(names)})", (len(names),))  # fmt: skip
-    if isinstance(parameters, dict):
+    if isinstance(parameters, Mapping):
         unknown = set(parameters) - set(names)
         if unknown:
             raise ValueError(f"parameters has unknown names {sorted(unknown)}; expected {names}")

@@ -379,8 +379,9 @@ class MonteCarlo:
         if steps % output_every:
             raise ValueError(f"output_every must be a positive whole divisor of the {steps} "
                              f"steps, got {output_every}")  # fmt: skip
-        for field_name, value in (
-            ("state", state), ("parameters", parameters), ("inputs", inputs), ("wind", wind),
+        for field_name, value in (  # (copies: the caller's arrays may change afterwards)
+            ("state", state.copy()), ("parameters", parameters.copy()),
+            ("inputs", inputs.copy()), ("wind", wind.copy()),
             ("outputs", outputs), ("dispersions", dict(self.dispersions)),
             ("seed", SEED.normalise(self.seed, "seed")[0]), ("t_final", t_final), ("dt", dt),
             ("output_every", output_every), ("engine", ENGINE.normalise(self.engine, "engine")[0]),
