@@ -383,3 +383,53 @@ def test_per_deg_refuses_what_is_not_a_number(value, shown):
                                         rf", array or sympy expression, got {shown}"):  # fmt: skip
         per_deg(value)
     assert per_deg(np.array([1, 2], dtype=object))[1] == 360 / sp.pi  # exact, as before
+
+
+# --- the reference condition and published dimensional derivatives -------------------------
+
+
+@pytest.mark.parametrize(
+    ("arguments", "error", "message"),
+    [
+        ((-1.0,), ValueError, r"^Reference\.V must be a positive airspeed .*, got -1\.0$"),
+        ((sp.Integer(-3),), ValueError, r"^Reference\.V must be a positive .*, got -3\.0$"),
+        ((math.nan,), ValueError, r"^Reference\.V must be .*, got nan$"),
+        (("230",), TypeError, r"^Reference\.V must be .*, got str '230'$"),
+        ((230.0, math.inf), ValueError, r"^Reference\.alpha0 must be a finite number .*, got inf$"),
+        ((230.0, 0.1, None, None), TypeError, r"^Reference\.beta0 must be .*, got None$"),
+        ((230.0, 0.1, 0.1, 0.0, np.array([0.1, 0.2])), TypeError, r"Reference\.phi0 .*one number"),
+    ],
+)  # fmt: skip
+def test_a_reference_condition_is_checked_by_the_package_s_kinds(arguments, error, message):
+    from mecvoo.linear import Reference
+
+    with pytest.raises(error, match=message):
+        Reference(*arguments)
+
+
+def test_a_reference_condition_keeps_exact_values_and_takes_any_numpy_number():
+    from mecvoo.linear import Reference
+
+    exact = Reference(230, sp.pi / 36)
+    assert exact.V == 230 and type(exact.V) is int and exact.theta0 == sp.pi / 36
+    assert exact.symbolic  # a sympy value, even a number, keeps the model exact
+    numeric = Reference(np.int64(230), np.float32(0.125), g=np.float64(9.8))
+    assert (numeric.V, numeric.alpha0, numeric.g) == (230.0, 0.125, 9.8)
+    assert all(type(v) is float for v in (numeric.V, numeric.alpha0, numeric.theta0, numeric.g))
+    assert not numeric.symbolic
+
+
+def test_published_dimensional_derivatives_are_finite_numbers_or_expressions():
+    derivatives = {"Xu": -0.01, "Zw": -0.5, "Mq": -0.4, "Mw": -0.003}
+    model = LinearModel.from_dimensional_derivatives(V=200.0, longitudinal=derivatives)
+    same = LinearModel.from_dimensional_derivatives(
+        V=200.0, longitudinal={**derivatives, "Mq": np.float32(-0.4), "Xu": sp.Float(-0.01)}
+    )
+    np.testing.assert_allclose(same.A, model.A, rtol=1e-7, atol=0)  # float32's -0.4
+    for value, error, message in ((math.nan, ValueError, "got nan"), (sp.nan, ValueError, "nan"),
+                                  ("-0.4", TypeError, "got str '-0.4'")):  # fmt: skip
+        with pytest.raises(error, match=rf"^derivative Mq must be a finite number or a sympy "
+                                        rf"expression.*{message}"):  # fmt: skip
+            LinearModel.from_dimensional_derivatives(
+                V=200.0, longitudinal={**derivatives, "Mq": value}
+            )

@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from mecvoo._backend import Real
 from mecvoo.linear.states import Reference, check_axes
 
 __all__ = [
@@ -74,16 +75,14 @@ LATERAL_DERIVATIVES = tuple(name for group in _LAT_GROUPS.values() for name in g
 LATERAL_PER_V = tuple(_LAT_GROUPS)
 
 
+#: A derivative's value: a finite number or a sympy expression (checked by the package's kinds).
+_DERIVATIVE_VALUE = Real("a finite number or a sympy expression", finite=True, array=False)
+
+
 def number(name: str, value: Any):
     """``value`` as a float (or a sympy expression); TypeError or ValueError naming ``name``."""
-    if isinstance(value, sp.Basic):
-        return value
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.number)):
-        raise TypeError(f"{name} must be a number or a sympy expression, got {value!r}")
-    value = float(value)
-    if not np.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return value
+    value, _ = _DERIVATIVE_VALUE.normalise(value, name)
+    return value if isinstance(value, sp.Basic) else float(value)
 
 
 def _value(name: str, value: Any):

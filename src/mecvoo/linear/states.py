@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from mecvoo._backend import namespace
+from mecvoo._backend import Real, namespace
 from mecvoo.units import g0 as _G0
 
 __all__ = [
@@ -84,6 +84,12 @@ def canonical_name(name: str) -> str:
     return _ALIASES.get(name, name)
 
 
+#: The kinds of a reference condition's values (sympy expressions allowed).
+_REFERENCE_VALUE = Real("a finite number or a sympy expression", finite=True, array=False)
+_AIRSPEED = Real("a positive airspeed or a sympy expression", low=0.0, open_low=True,
+                 finite=True, array=False, example=100.0)  # fmt: skip
+
+
 @dataclass(frozen=True)
 class Reference:
     """The reference (trim) condition a linear model is taken about.
@@ -106,22 +112,13 @@ class Reference:
             object.__setattr__(self, "theta0", self.alpha0)
         symbolic = False
         for name in ("V", "alpha0", "theta0", "beta0", "phi0", "g"):
-            value = getattr(self, name)
-            if type(value) is not float:
-                if isinstance(value, np.floating):
-                    value = float(value)
-                    object.__setattr__(self, name, value)
-                elif isinstance(value, sp.Basic):
-                    symbolic = True
-                    continue
-                elif isinstance(value, bool) or not isinstance(value, (int, float)):
-                    raise TypeError(
-                        f"Reference.{name} must be a number or a sympy expression, got {value!r}"
-                    )
-            if isinstance(value, float) and not math.isfinite(value):  # ints are finite
-                raise ValueError(f"Reference.{name} must be finite, got {value!r}")
-        if isinstance(self.V, (int, float)) and self.V <= 0:
-            raise ValueError(f"Reference.V must be positive (the airspeed), got {self.V!r}")
+            kind = _AIRSPEED if name == "V" else _REFERENCE_VALUE
+            value, _ = kind.normalise(getattr(self, name), f"Reference.{name}")
+            if isinstance(value, sp.Basic):
+                symbolic = True
+            elif type(value) is not int:  # ints stay exact; numpy numbers, bools: floats
+                value = float(value)
+            object.__setattr__(self, name, value)
         object.__setattr__(self, "_symbolic", symbolic)  # not a field: equality keeps to them
 
     @property
