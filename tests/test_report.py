@@ -16,6 +16,7 @@ from html.parser import HTMLParser
 
 import numpy as np
 import pytest
+import sympy as sp
 
 from mecvoo.aircraft import BUNDLED, load_aircraft, static_analysis
 from mecvoo.errors import TrimError
@@ -325,9 +326,19 @@ def test_one_untrimmable_condition_raises_naming_it(stall_file):
 @pytest.mark.parametrize(
     ("arguments", "error", "message"),
     [
-        ({"V": "fast"}, TypeError, "V must be a number"),
-        ({"V": float("nan")}, ValueError, "V must be finite"),
+        ({"V": "fast"}, TypeError, r"^V must be an airspeed in \[1e-06, 100000\] m/s .*str 'fast'"),
+        ({"V": float("nan")}, ValueError, r"^V must be an airspeed in .*, got nan$"),
+        ({"V": [200.0, 3e5]}, ValueError, r"^V must be an airspeed .*, got 300000\.0 at index 1$"),
         ({"V": [[100.0]]}, ValueError, "V must be one number or a 1-d array"),
+        ({"V": sp.Symbol("V")}, TypeError, r"^V must be .* \(this is numeric\), got the sympy"),
+        ({"h": -6000.0, "V": 200.0}, ValueError, r"^h must be a height in \[-5000, 86000\] m"),
+        (
+            {"V": 200.0, "dt": 0.2},
+            ValueError,
+            r"^dt must be a time step in \(0, 0\.1\] s, got 0\.2$",
+        ),
+        ({"V": 200.0, "dt": "0.01"}, TypeError, r"^dt must be a time step .*, got str '0\.01'$"),
+        ({"V": 200.0, "dt": sp.Symbol("h")}, TypeError, r"^analyze\(\) is numeric"),
         ({"V": 200.0, "mach": 0.6}, ValueError, "give V or mach, not both"),
         ({"V": 200.0, "cg": 2.0}, ValueError, "cg"),
         ({"V": 200.0, "aircraft_class": "V"}, ValueError, "aircraft_class must be one of"),

@@ -319,15 +319,25 @@ class Real(Kind):
         that only computes (a study's time step, a lattice's flight condition, a draw's
         spread). Python and numpy numbers, 0-d arrays and sympy numbers (``rad(5)``) count;
         an array or a symbolic expression is a ``TypeError`` naming ``name``."""
+        normal = self._numeric_only(value, name)
+        if np.ndim(normal) != 0:
+            raise TypeError(f"{name} must be {self.description}: one number, got {_got(value)}")
+        return float(normal)
+
+    def numbers(self, value: Any, name: str) -> np.ndarray:
+        """``value`` checked as numbers of this kind (one number, a sequence or an array) and
+        returned as a float64 array, for a place that only computes (a report's airspeeds);
+        a symbolic expression is a ``TypeError`` naming ``name``."""
+        return np.asarray(self._numeric_only(value, name), dtype=np.float64)
+
+    def _numeric_only(self, value: Any, name: str) -> Any:
         normal, flags = self.normalise(value, name)
         if flags & SYMBOL:
             raise TypeError(
                 f"{name} must be {self.description} (this is numeric), got the sympy "
                 f"expression {value}"
             )
-        if flags & ARRAY and np.ndim(normal) != 0:
-            raise TypeError(f"{name} must be {self.description}: one number, got {_got(value)}")
-        return float(normal)
+        return self.numeric(normal)
 
     def as_array(self, value: Any) -> Any:
         return np.array(value) if type(value) is float and self.array else value

@@ -48,7 +48,7 @@ from typing import Any
 
 import numpy as np
 
-from mecvoo._backend import Custom, Real, accepts
+from mecvoo._backend import Custom, Optional, Real, accepts
 from mecvoo.aircraft import Aircraft, StaticAnalysis, load_aircraft, static_analysis
 from mecvoo.atmosphere import isa
 from mecvoo.errors import TrimError
@@ -74,32 +74,21 @@ _NEUTRAL = 1e-9
 # --- the arguments -----------------------------------------------------------------------------
 
 
-def _values(value: Any, name: str, low: float, high: float, unit: str) -> np.ndarray | None:
-    """None, one number or a 1-d sequence of numbers within [low, high]."""
-    if value is None:
-        return None
-    if isinstance(value, (str, bytes, bool)) or value is True or value is False:
-        raise TypeError(
-            f"{name} must be a number or a 1-d array of numbers ({unit}), got {value!r}"
-        )
-    try:
-        array = np.array(value, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(
-            f"{name} must be a number or a 1-d array of numbers ({unit}), got {value!r}"
-        ) from None
-    if array.ndim > 1 or array.size == 0:
-        raise ValueError(
-            f"{name} must be one number or a 1-d array of them, got shape {array.shape}"
-        )
-    bad = np.flatnonzero(~np.isfinite(array) | (array < low) | (array > high))
-    if bad.size:
-        shown = array.ravel()[bad[0]]
-        raise ValueError(
-            f"{name} must be finite and in [{low:g}, {high:g}] {unit}, got "
-            f"{shown!r}" + (f" at index {bad[0]}" if array.ndim else "")
-        )
-    return array
+def _values(kind: Real) -> Custom:
+    """None, one number or a 1-d sequence of numbers of ``kind`` (finite, within its bounds)."""
+
+    def check(value: Any, name: str) -> np.ndarray | None:
+        if value is None:
+            return None
+        array = kind.numbers(value, name)
+        if array.ndim > 1 or array.size == 0:
+            raise ValueError(
+                f"{name} must be one number or a 1-d array of them ({kind.description}), got an "
+                f"array of shape {array.shape}"
+            )
+        return array
+
+    return Custom(check, f"{kind.description} (or a 1-d array)", kind.example)
 
 
 def _aircraft(value: Any, name: str) -> Aircraft:
@@ -112,14 +101,6 @@ def _aircraft(value: Any, name: str) -> Aircraft:
 
 def _optional(check: Callable) -> Callable:
     return lambda value, name: None if value is None else check(value, name)
-
-
-def _step(value: Any, name: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise TypeError(f"{name} must be None or a time step in s, got {value!r}")
-    if not 0 < value <= 0.1:
-        raise ValueError(f"{name} must be a time step in (0, 0.1] s, got {value!r}")
-    return float(value)
 
 
 def _optional_flag(value: Any, name: str) -> bool | None:
@@ -682,13 +663,15 @@ def _conditions(aircraft: Aircraft, V, h, mach) -> tuple[list[dict], dict[str, l
 
 @accepts(
     aircraft=Custom(_aircraft, "an Aircraft, a TOML file or a bundled name", DEFAULT_AIRCRAFT),
-    V=Custom(
-        lambda v, n: _values(v, n, 1e-6, 1e5, "m/s"), "an airspeed in m/s (or a 1-d array)", 230.0
+    V=_values(
+        Real("an airspeed in [1e-06, 100000] m/s", low=1e-6, high=1e5, finite=True, example=230.0)
     ),
-    h=Custom(
-        lambda v, n: _values(v, n, -5000.0, 86000.0, "m"), "a height in m (or a 1-d array)", 0.0
+    h=_values(
+        Real("a height in [-5000, 86000] m", low=-5000.0, high=86000.0, finite=True, example=0.0)
     ),
-    mach=Custom(lambda v, n: _values(v, n, 1e-6, 10.0, ""), "a Mach number (or a 1-d array)", 0.5),
+    mach=_values(
+        Real("a Mach number in [1e-06, 10]", low=1e-6, high=10.0, finite=True, example=0.5)
+    ),
     cg=Real(
         "a shift of the centre of gravity aft, in reference chords",
         low=-1.0,
@@ -710,8 +693,19 @@ def _conditions(aircraft: Aircraft, V, h, mach) -> tuple[list[dict], dict[str, l
         example=0.0175,
     ),
     t_final=Real("a duration in s", low=1.0, high=3600.0, finite=True, array=False, example=30.0),
-    dt=Custom(lambda v, n: None if v is None else _step(v, n), "None or a time step in s", None),
+    dt=Optional(
+        Real(
+            "a time step in (0, 0.1] s",
+            low=0.0,
+            open_low=True,
+            high=0.1,
+            finite=True,
+            array=False,
+            example=0.01,
+        )
+    ),
     progress=Custom(_callback, "None or a function progress(done, total, label)", None),
+    symbolic="is numeric (it trims, linearises and flies): give numbers",
 )
 def analyze(
     aircraft: Aircraft | str | Path,
