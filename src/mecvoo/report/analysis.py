@@ -661,6 +661,12 @@ def _conditions(aircraft: Aircraft, V, h, mach) -> tuple[list[dict], dict[str, l
     return points, sweep
 
 
+_DOUBLET = Real("a doublet amplitude in rad", low=0.0, open_low=True, high=0.5, finite=True,
+                array=False, example=0.0175)  # fmt: skip
+_STEP = Real("a time step in (0, 0.1] s", low=0.0, open_low=True, high=0.1, finite=True,
+             array=False, example=0.01)  # fmt: skip
+
+
 @accepts(
     aircraft=Custom(_aircraft, "an Aircraft, a TOML file or a bundled name", DEFAULT_AIRCRAFT),
     V=_values(
@@ -683,27 +689,9 @@ def _conditions(aircraft: Aircraft, V, h, mach) -> tuple[list[dict], dict[str, l
     aircraft_class=Custom(_optional(hq.aircraft_class), "None or a MIL-F-8785C Class", None),
     category=Custom(_optional(hq.flight_phase_category), "None or a Flight Phase Category", None),
     responses=Custom(_optional_flag, "True, False or None", None),
-    doublet=Real(
-        "a doublet amplitude in rad",
-        low=0.0,
-        open_low=True,
-        high=0.5,
-        finite=True,
-        array=False,
-        example=0.0175,
-    ),
+    doublet=_DOUBLET,
     t_final=Real("a duration in s", low=1.0, high=3600.0, finite=True, array=False, example=30.0),
-    dt=Optional(
-        Real(
-            "a time step in (0, 0.1] s",
-            low=0.0,
-            open_low=True,
-            high=0.1,
-            finite=True,
-            array=False,
-            example=0.01,
-        )
-    ),
+    dt=Optional(_STEP),
     progress=Custom(_callback, "None or a function progress(done, total, label)", None),
     symbolic="is numeric (it trims, linearises and flies): give numbers",
 )
