@@ -982,10 +982,20 @@ def main(argv: list[str] | None = None) -> int:
         "final states, max |diff| / max |state| per state",
     )
     checks.append(symbolic_check)
+    with one_thread():  # the gain of the vector units alone: batch and single on one core
+        symbolic_1_s, _ = best_of(
+            lambda: simulate(symbolic, batch_states, batch_steps * DT, sym_params, None, dt=DT,
+                             engine="numba", output_every=batch_steps),
+            batch_repeats,
+        )  # fmt: skip
+    per_core = n * batch_steps / symbolic_1_s * one_thread_s / steps
     print(f"4b. The same {n:,} aircraft, forces written into the equations (sympy, compiled once;")
     ratio = symbolic_rate / numba_rate
     print(f"  compile {compile_sym_s:.1f} s): {symbolic_rate:,.0f} body-steps/s, "
           f"{ratio:.2f}x one aircraft's rate ({symbolic_check.status})")  # fmt: skip
+    print(f"  on one thread: {n * batch_steps / symbolic_1_s:,.0f} body-steps/s, {per_core:.2f}x "
+          f"one aircraft on one thread (the vector units' gain per core); "
+          f"{numba.get_num_threads()} threads / 1: {symbolic_1_s / symbolic_s:.2f}x")  # fmt: skip
     print()
 
     # 4c. the same aircraft with quaternion attitude: no trigonometry in the equations
@@ -1123,6 +1133,10 @@ def main(argv: list[str] | None = None) -> int:
             ">= 5x",
             symbolic_rate * one_thread_s / steps >= BATCH_PER_SINGLE_TARGET,
         )
+    )
+    print(
+        f"  {'  ... per core (batch and one aircraft on one thread)':<50} "
+        f"{f'{per_core:.2f}x':>14} (no target: the issue's 5x on 2 cores is 2.5x per core)"
     )
     print(
         target_line(

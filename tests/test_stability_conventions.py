@@ -532,7 +532,7 @@ def test_neutral_point_from_slopes_read_off_a_figure():
         neutral_point_from_trim(x_cg=CG_STATIONS, slopes=slopes)
     with pytest.raises(ValueError, match="h_cg and slopes must broadcast together"):
         neutral_point_from_trim(h_cg=[0.2, 0.3, 0.4], slopes=[-0.1, -0.05])
-    with pytest.raises(ValueError, match="slopes must be a 1-d array"):
+    with pytest.raises(ValueError, match=r"slopes must have shape \(n,\) \(a 1-d array of num"):
         neutral_point_from_trim(h_cg=[0.2, 0.3], slopes=[[-0.1, -0.05], [-0.1, -0.05]])
     with pytest.raises(TypeError, match="is numeric"):
         neutral_point_from_trim(h_cg=sp.Symbol("h"), slopes=sp.Symbol("s"))
