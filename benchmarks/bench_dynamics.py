@@ -49,6 +49,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from _machine import cpu_model
 
 import mecvoo
 from mecvoo import rotations
@@ -522,18 +523,6 @@ def target_line(label: str, value: str, limit: str, met: bool) -> str:
 
 
 # --- main ------------------------------------------------------------------------------------
-
-
-def cpu_model() -> str:
-    """The processor's name (Linux /proc/cpuinfo, else platform.processor())."""
-    try:
-        with open("/proc/cpuinfo") as info:
-            for line in info:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def threading_layer() -> str:

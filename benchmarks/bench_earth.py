@@ -44,6 +44,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from _machine import cpu_model
 
 import mecvoo
 from mecvoo import _fast, _fast_kernels, earth
@@ -73,18 +74,6 @@ NUMPY_PATH = "mecvoo numpy path"  # the same call without the compiled loops
 PYTHON_PATH = "mecvoo straight-line Python"  # a float call without its compiled scalar form
 #: The calls of one kernel after which a float call is compiled (the library's own counts).
 CALLS_TO_COMPILE = (_fast_kernels.FLOAT_CALLS_TO_LOAD, _fast_kernels.FLOAT_CALLS_TO_COMPILE)
-
-
-def cpu_model() -> str:
-    """The CPU's model name (Linux), or the platform's processor string."""
-    try:
-        with open("/proc/cpuinfo") as cpuinfo:
-            for line in cpuinfo:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def float_kernels(compiled: bool) -> None:

@@ -40,6 +40,7 @@ from pathlib import Path
 import numpy as np
 import scipy
 import scipy.linalg
+from _machine import cpu_model
 from scipy import signal
 
 import mecvoo
@@ -54,16 +55,6 @@ except ImportError as error:  # optional peer
 
 DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "cr2144_boeing747.json"
 _LON_SI = {"Mu": 1 / ft, "Mw": 1 / ft, "Mwd": 1 / ft, "Zq": ft, "Xde": ft, "Zde": ft}
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def inputs_747():

@@ -27,6 +27,7 @@ import sys
 import time
 
 import numpy as np
+from _machine import cpu_model
 
 from mecvoo import _fast
 from mecvoo.aircraft import load_aircraft
@@ -45,17 +46,6 @@ DISPERSIONS = {
     "wind_n": Normal(5.0),
     "wind_e": Normal(5.0),
 }
-
-
-def cpu_model() -> str:
-    try:
-        with open("/proc/cpuinfo") as info:
-            for line in info:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def best_of(function, repeats: int) -> tuple[float, object]:

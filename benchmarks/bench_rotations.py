@@ -34,6 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy
+from _machine import cpu_model
 from scipy.spatial.transform import Rotation
 
 import mecvoo
@@ -162,18 +163,6 @@ def numpy_only(call: Callable[[], object]) -> Callable[[], object]:
             _fast_kernels.COMPILED_MIN_SIZE = saved
 
     return without_compiled_loops
-
-
-def cpu_model() -> str:
-    """The CPU's model name (Linux), or the platform's processor string."""
-    try:
-        with open("/proc/cpuinfo") as cpuinfo:
-            for line in cpuinfo:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def bench_batch(

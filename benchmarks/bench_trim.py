@@ -19,6 +19,7 @@ import platform
 import time
 
 import numpy as np
+from _machine import cpu_model
 
 from mecvoo import rad
 from mecvoo.aircraft import load_aircraft
@@ -26,17 +27,6 @@ from mecvoo.controls import Doublet, fly
 from mecvoo.flight_model import flight_model
 from mecvoo.linear import linearize
 from mecvoo.trim import trim
-
-
-def cpu_model() -> str:
-    try:
-        with open("/proc/cpuinfo") as info:
-            for line in info:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def best(function, repeats: int, number: int = 1) -> float:

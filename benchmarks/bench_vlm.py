@@ -47,6 +47,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from _machine import cpu_model
 
 import mecvoo
 from mecvoo import vlm
@@ -313,7 +314,8 @@ def main(argv: list[str] | None = None) -> int:
     versions = f"AeroSandbox {asb.__version__}" if asb is not None else "AeroSandbox not installed"
     print(
         f"python {platform.python_version()}, numpy {np.__version__}, mecvoo "
-        f"{mecvoo.__version__}, {versions}; {platform.machine()}, {os.cpu_count()} CPUs"
+        f"{mecvoo.__version__}, {versions}; {cpu_model()}, {platform.machine()}, "
+        f"{os.cpu_count()} CPUs"
     )
     coretype = os.environ.get("OPENBLAS_CORETYPE")
     print(
