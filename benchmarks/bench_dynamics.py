@@ -43,7 +43,6 @@ import sys
 import textwrap
 import time
 from collections.abc import Callable
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -53,6 +52,7 @@ from _machine import cpu_model
 
 import mecvoo
 from mecvoo import rotations
+from mecvoo._fast import one_thread
 from mecvoo.dynamics import RigidBodyModel, rigid_body, simulate
 
 try:
@@ -306,17 +306,6 @@ def best_of(func: Callable[[], object], repeats: int) -> tuple[float, object]:
         result = func()
         best = min(best, time.perf_counter() - start)
     return best, result
-
-
-@contextmanager
-def one_thread():
-    """numba's parallel loops on one thread inside the block: the same compiled code."""
-    threads = numba.get_num_threads()
-    numba.set_num_threads(1)
-    try:
-        yield
-    finally:
-        numba.set_num_threads(threads)
 
 
 def timed(func: Callable[[], object]) -> tuple[float, object]:

@@ -11,7 +11,8 @@ The cases:
 1. The airbus_course model (ISA atmosphere, trimmed at 200 m/s, 3000 m, controls held):
    body-steps per second of the batch loop on all threads with glibc's vector functions,
    without them (scalar libm), and one aircraft's steps per second (the one-body loop).
-2. The same study on 1 .. N workers (1 thread each): wall time, flights per second, speed-up
+2. The same study on 1 .. N workers (1 thread each), then on one worker of N threads (each
+   chunk's compiled loop runs on its task's thread): wall time, flights per second, speed-up
    over one worker, and the per-chunk overhead (a study of one tiny chunk per worker). Every
    cluster's result is checked equal bit for bit to the local run.
 
@@ -118,14 +119,17 @@ def main(argv: list[str] | None = None) -> int:
     chunk = max(64, flights // (4 * args.workers) // 64 * 64)
     local_s, local = best_of(lambda: study.run(flights, chunk_size=chunk), 1)
     print(f"\n2. the study, {flights:,} flights in chunks of {chunk}: local {local_s:.2f} s")
-    print(f"  {'workers':>7} {'time':>9} {'flights/s':>11} {'speed-up':>9} {'overhead':>10}")
+    print(f"  {'workers':>15} {'time':>9} {'flights/s':>11} {'speed-up':>9} {'overhead':>10}")
     base = None
-    for workers in range(1, args.workers + 1):
-        options = dict(n_workers=workers, threads_per_worker=1, dashboard_address=None)
+    layouts = [(workers, 1) for workers in range(1, args.workers + 1)]
+    if args.workers > 1:  # one process whose threads fly the chunks (the loop frees the GIL)
+        layouts.append((1, args.workers))
+    for workers, threads in layouts:
+        options = dict(n_workers=workers, threads_per_worker=threads, dashboard_address=None)
         with LocalCluster(**options) as cluster, Client(cluster) as client:
-            study.run(workers * 64, chunk_size=64, client=client)  # compile on every worker
+            study.run(workers * threads * 64, chunk_size=64, client=client)  # compile everywhere
             overhead_s, _ = best_of(
-                lambda c=client, w=workers: study.run(w, chunk_size=1, client=c), 3
+                lambda c=client, w=workers * threads: study.run(w, chunk_size=1, client=c), 3
             )
             wall, remote = best_of(lambda c=client: study.run(flights, chunk, c), 1)
         same = all(np.array_equal(remote.final[k], local.final[k]) for k in local.final)
@@ -134,7 +138,8 @@ def main(argv: list[str] | None = None) -> int:
             failed.append(f"{workers} workers: not bitwise equal to the local run")
         base = base or wall
         verdict = "bitwise = local" if same else "DIFFERENT"
-        print(f"  {workers:>7} {wall:>8.2f}s {flights / wall:>11,.0f} {base / wall:>8.2f}x "
+        layout = f"{workers}" if threads == 1 else f"{workers} x {threads} threads"
+        print(f"  {layout:>15} {wall:>8.2f}s {flights / wall:>11,.0f} {base / wall:>8.2f}x "
               f"{overhead_s * 1e3:>8.1f}ms  {verdict}")  # fmt: skip
     print("  overhead: a study of one 1-flight chunk per worker (submit, unpickle, run, gather)")
     if failed:

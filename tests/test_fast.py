@@ -282,6 +282,31 @@ def test_a_new_process_loads_the_batch_loop_from_the_disk_cache(tmp_path):
     np.testing.assert_array_equal(np.load(tmp_path / "1.npy"), np.load(tmp_path / "2.npy"))
 
 
+def test_threads_that_load_a_cached_loop_at_once_all_get_it(tmp_path, monkeypatch):
+    """A dask worker's threads start their first chunks together: none may see the loop's
+    module half executed (it failed with "module ... has no attribute 'run'")."""
+    import threading
+
+    monkeypatch.setenv("MECVOO_CACHE_DIR", str(tmp_path))
+    slow_module = "import time\ntime.sleep(0.3)  # a module that takes a while\n\n\n" \
+                  "def run(x):\n    return x + 1.0\n"  # fmt: skip
+    start, results = threading.Barrier(4), []
+
+    def load():
+        start.wait()
+        try:
+            results.append(_fast._cached_loop(slow_module, {}, {}, {"run": ""})(1.0))
+        except Exception as error:  # every thread's failure is reported
+            results.append(error)
+
+    threads = [threading.Thread(target=load) for _ in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(60)
+    assert results == [2.0] * 4
+
+
 # --- force functions written into the loops; exponents fixed by the parameters --------------
 
 GAIN = -2.0  # a negative number of the module: (-2.0) ** 2 is 4, not -4

@@ -249,6 +249,52 @@ def test_a_chunk_that_keeps_killing_its_worker_fails_the_study_clearly(client):
         deadly.run(200, chunk_size=50, client=client)
 
 
+class ThreadCountingStudy(MonteCarlo):
+    """A study whose chunks fail unless numba runs them on the task's thread alone."""
+
+    def chunk(self, start, stop):
+        import numba
+
+        if numba.get_num_threads() != 1:
+            raise RuntimeError(f"a chunk ran on {numba.get_num_threads()} numba threads")
+        return super().chunk(start, stop)
+
+
+def test_a_worker_runs_each_chunk_on_its_own_thread(client):
+    """One process per core and a thread team per task would put cores x cores threads on a
+    machine: on the cluster each chunk's compiled loop runs on its task's thread."""
+    import cloudpickle
+    import numba
+
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    client.wait_for_workers(2, timeout=120)  # a worker killed by a test before may be restarting
+    before = client.run(numba.get_num_threads)
+    counting = ThreadCountingStudy(rigid_body("euler"), STATE, 1.0, PARAMETERS, INPUTS, dt=0.02,
+                                   output_every=5, engine="numba", outputs=("u",))  # fmt: skip
+    remote = counting.run(300, chunk_size=64, client=client)
+    local = MonteCarlo(rigid_body("euler"), STATE, 1.0, PARAMETERS, INPUTS, dt=0.02,
+                       output_every=5, engine="numba", outputs=("u",)).run(300, 64)  # fmt: skip
+    assert_same(local, remote)  # and bit for bit the local run on all the threads
+    after = {
+        worker: client.submit(numba.get_num_threads, pure=False, workers=[worker]).result()
+        for worker in before
+    }  # on the task threads, which ran the chunks: restored
+    assert after == before
+
+
+def test_the_threads_of_one_worker_fly_chunks_together_bit_for_bit():
+    """dask's default layout, one process with a thread per core: the threads load the
+    compiled loop at once (it once failed: "module ... has no attribute 'run'") and each runs
+    its chunks on its own thread."""
+    s = study(engine="numba")
+    local = s.run(512, chunk_size=64)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=True,
+                                  dashboard_address=":0") as cluster:  # fmt: skip
+        with distributed.Client(cluster) as client:
+            remote = s.run(512, chunk_size=64, client=client)
+    assert_same(local, remote)
+
+
 def test_geodesy_on_dask_arrays_runs_on_the_cluster(client, monkeypatch):
     # dask takes the numpy path: compare with it (the compiled loops of the fast extra agree
     # with it to round-off, tests/test_fast_kernels.py)

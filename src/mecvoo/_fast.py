@@ -55,6 +55,9 @@ import os
 import platform
 import sys
 import textwrap
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import cache, lru_cache
 from pathlib import Path
 from typing import Any
@@ -66,7 +69,7 @@ try:
 except ImportError:  # pragma: no cover - exercised where numba is not installed
     numba = None
 
-__all__ = ["BLOCK", "available", "rk4", "use_numba", "vector_math"]
+__all__ = ["BLOCK", "available", "one_thread", "rk4", "use_numba", "vector_math"]
 
 #: Bodies per block of the batched loop: a multiple of the vector width (8 doubles = two
 #: AVX2 registers per operation), small enough for the workspace to stay in the L1/L2 cache.
@@ -83,6 +86,21 @@ _VECTOR_FUNCTIONS = {
 def available() -> bool:
     """Whether numba can be imported."""
     return numba is not None
+
+
+@contextmanager
+def one_thread() -> Iterator[None]:
+    """numba's parallel loops on the calling thread alone, inside the block (numba's thread
+    count is a setting of each thread); nothing to set without numba."""
+    if numba is None:
+        yield
+        return
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(threads)
 
 
 def is_jitted(function: Any) -> bool:
@@ -954,17 +972,25 @@ def _cached_loop(source: str, names: dict, constants: dict, functions=_BLOCK_FUN
         return None
     path = directory / f"mecvoo_loop_{key}.py"
     if not path.exists():
-        temporary = path.with_suffix(f".{os.getpid()}.tmp")
+        temporary = path.with_suffix(f".{os.getpid()}.{threading.get_ident()}.tmp")
         temporary.write_text(text)
         os.replace(temporary, path)  # atomic: concurrent processes write the same text
     name = f"mecvoo_loop_{key}"
-    if name not in sys.modules:  # numba's cache finds the module's globals by its name
-        spec = importlib.util.spec_from_file_location(name, path)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[name] = module
-        spec.loader.exec_module(module)
-    module = sys.modules[name]
-    return module.run
+    with _LOADING:  # threads of one process (a dask worker's) load it once, and whole
+        if name not in sys.modules:  # numba's cache finds the module's globals by its name
+            spec = importlib.util.spec_from_file_location(name, path)
+            module = importlib.util.module_from_spec(spec)
+            sys.modules[name] = module
+            try:
+                spec.loader.exec_module(module)
+            except BaseException:
+                del sys.modules[name]
+                raise
+        return sys.modules[name].run
+
+
+#: Held while a loop module is imported: another thread must not see it half executed.
+_LOADING = threading.Lock()
 
 
 def rk4(compiled, inputs, state, params, t0, dt, steps, every, vector=None) -> np.ndarray:

@@ -38,6 +38,7 @@ import numpy as np
 
 from mecvoo._backend import ANY, Integer, Real, accepts, finite_array
 from mecvoo._codegen import lambdify
+from mecvoo._fast import one_thread
 from mecvoo.dynamics import (
     ENGINE,
     STEP,
@@ -556,4 +557,8 @@ def _distributed(study: MonteCarlo, bounds: list, client: Any) -> list[_Partial]
 
 
 def _chunk(study: MonteCarlo, start: int, stop: int) -> _Partial:
-    return study.chunk(start, stop)
+    """A chunk as a task on a cluster's worker: the compiled loop on the task's own thread,
+    since the workers' processes and threads are the parallelism (a thread team per task
+    would put cores x cores threads on each machine); the result is the same bit for bit."""
+    with one_thread():
+        return study.chunk(start, stop)
