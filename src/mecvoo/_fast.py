@@ -976,7 +976,7 @@ def _cached_loop(source: str, names: dict, constants: dict, functions=_BLOCK_FUN
         temporary.write_text(text)
         os.replace(temporary, path)  # atomic: concurrent processes write the same text
     name = f"mecvoo_loop_{key}"
-    with _LOADING:  # threads of one process (a dask worker's) load it once, and whole
+    with _BUILDING:  # threads of one process (a dask worker's) load it once, and whole
         if name not in sys.modules:  # numba's cache finds the module's globals by its name
             spec = importlib.util.spec_from_file_location(name, path)
             module = importlib.util.module_from_spec(spec)
@@ -989,8 +989,11 @@ def _cached_loop(source: str, names: dict, constants: dict, functions=_BLOCK_FUN
         return sys.modules[name].run
 
 
-#: Held while a loop module is imported: another thread must not see it half executed.
-_LOADING = threading.Lock()
+#: Held while a loop is generated, compiled or imported, by one thread of a process (a dask
+#: worker's threads start together): CPython 3.11's ``ast.parse`` fails when threads parse at
+#: once ("AST constructor recursion depth mismatch"), and a half-executed loop module has no
+#: ``run`` yet. The compiled loops themselves run concurrently.
+_BUILDING = threading.RLock()
 
 
 def rk4(compiled, inputs, state, params, t0, dt, steps, every, vector=None) -> np.ndarray:
@@ -1005,19 +1008,21 @@ def rk4(compiled, inputs, state, params, t0, dt, steps, every, vector=None) -> n
     p = np.ascontiguousarray(params.reshape(params.shape[0], -1))
     history = np.empty((x0.shape[0], steps // every + 1, x0.shape[1]))
     data = np.asarray(getattr(inputs, "data", np.zeros(1)), dtype=float)
-    exponents = _fixed_exponents(compiled, p)
-    forces = None
-    if inputs is not None and getattr(inputs, "kernel", None) is None and is_jitted(inputs):
-        forces = _force_program(inputs, compiled)  # None: called as it is
-    kernel = None
-    if inputs is not None and forces is None:
-        kernel = _with_data(inputs, len(compiled.model.inputs))
-    if batch:
-        vector = vector_math() if vector is None else (vector and vector_math())
-        loop = _block_loop(compiled, kernel, vector, exponents=exponents, forces=forces)
-        if x0.shape[1]:  # the block size is an argument: a literal trip count is unrolled
-            loop(x0, p, data, float(t0), float(dt), int(steps), int(every), history, BLOCK)
-    else:
-        loop = _loop(compiled, kernel, exponents, forces)
+    with _BUILDING:  # one thread at a time writes and compiles loops; then they fly at once
+        exponents = _fixed_exponents(compiled, p)
+        forces = None
+        if inputs is not None and getattr(inputs, "kernel", None) is None and is_jitted(inputs):
+            forces = _force_program(inputs, compiled)  # None: called as it is
+        kernel = None
+        if inputs is not None and forces is None:
+            kernel = _with_data(inputs, len(compiled.model.inputs))
+        if batch:
+            vector = vector_math() if vector is None else (vector and vector_math())
+            loop = _block_loop(compiled, kernel, vector, exponents=exponents, forces=forces)
+        else:
+            loop = _loop(compiled, kernel, exponents, forces)
+    if not batch:
         loop(x0, p, data, float(t0), float(dt), int(steps), int(every), history)
+    elif x0.shape[1]:  # the block size is an argument: a literal trip count is unrolled
+        loop(x0, p, data, float(t0), float(dt), int(steps), int(every), history, BLOCK)
     return history.reshape((x0.shape[0], steps // every + 1, *batch))
