@@ -56,7 +56,8 @@ __all__ = ["MonteCarlo", "MonteCarloResult", "Normal", "StudyError", "Uniform"]
 STREAM = 1024
 #: Default flights per chunk (a multiple of STREAM and of the batch loop's block).
 CHUNK = 1024
-#: The kinds of run()'s counts and of the study's seed (the package's validation layer).
+#: The kinds of run()'s flight counts and of the draws' random stream (numpy's
+#: SeedSequence takes an integer).
 FLIGHTS = Integer("a number of flights (1 or more)", low=1)
 SEED = Integer("a random seed")
 #: The kind of a study's duration (its time step and engine are simulate()'s kinds).
@@ -64,6 +65,12 @@ DURATION = Real("a positive duration in seconds", low=0.0, open_low=True, finite
                 array=False, example=10.0)  # fmt: skip
 #: The wind components a study can disperse or set [m/s], NED.
 WIND = ("wind_n", "wind_e")
+#: The kinds of a draw's numbers (one value each, finite; a spread positive).
+_DRAW_NUMBER = Real("a finite number (one value)", finite=True, array=False, example=0.0)
+_DRAW_SPREAD = Real(
+    "a positive finite number (one value)", low=0.0, open_low=True, finite=True, array=False,
+    example=1.0,
+)  # fmt: skip
 
 
 class StudyError(RuntimeError):
@@ -80,8 +87,8 @@ class Normal:
     relative: bool = False
 
     def __post_init__(self) -> None:
-        _check_number("std", self.std, positive=True)
-        _check_number("mean", self.mean)
+        _DRAW_SPREAD.number(self.std, "std")
+        _DRAW_NUMBER.number(self.mean, "mean")
 
     def draw(self, rng: np.random.Generator, count: int) -> np.ndarray:
         return self.mean + self.std * rng.standard_normal(count)
@@ -97,26 +104,13 @@ class Uniform:
     relative: bool = False
 
     def __post_init__(self) -> None:
-        _check_number("low", self.low)
-        _check_number("high", self.high)
+        _DRAW_NUMBER.number(self.low, "low")
+        _DRAW_NUMBER.number(self.high, "high")
         if not self.high > self.low:
             raise ValueError(f"Uniform: high must be above low = {self.low!r}, got {self.high!r}")
 
     def draw(self, rng: np.random.Generator, count: int) -> np.ndarray:
         return rng.uniform(self.low, self.high, count)
-
-
-_DRAW_NUMBER = Real("a finite number (one value)", finite=True, array=False, example=0.0)
-_DRAW_SPREAD = Real(
-    "a positive finite number (one value)", low=0.0, open_low=True, finite=True, array=False,
-    example=1.0,
-)  # fmt: skip
-
-
-def _check_number(name: str, value: Any, positive: bool = False) -> None:
-    """The package's checks of a draw's number (one value, finite, positive if ``positive``);
-    errors name the parameter and the value."""
-    (_DRAW_SPREAD if positive else _DRAW_NUMBER).number(value, name)
 
 
 # --- the model with its inputs held constant ------------------------------------------------------
@@ -380,13 +374,20 @@ class MonteCarlo:
         if steps % output_every:
             raise ValueError(f"output_every must be a positive whole divisor of the {steps} "
                              f"steps, got {output_every}")  # fmt: skip
-        for field_name, value in (  # (copies: the caller's arrays may change afterwards)
-            ("state", state.copy()), ("parameters", parameters.copy()),
-            ("inputs", inputs.copy()), ("wind", wind.copy()),
-            ("outputs", outputs), ("dispersions", dict(self.dispersions)),
-            ("seed", SEED.normalise(self.seed, "seed")[0]), ("t_final", t_final), ("dt", dt),
-            ("output_every", output_every), ("engine", ENGINE.normalise(self.engine, "engine")[0]),
-        ):  # fmt: skip
+        normalised = {
+            "state": state.copy(),  # copies: the caller's arrays may change afterwards
+            "parameters": parameters.copy(),
+            "inputs": inputs.copy(),
+            "wind": wind.copy(),
+            "outputs": outputs,
+            "dispersions": dict(self.dispersions),
+            "t_final": t_final,
+            "dt": dt,
+            "output_every": output_every,
+            "engine": ENGINE.normalise(self.engine, "engine")[0],
+            "seed": SEED.normalise(self.seed, "seed")[0],
+        }
+        for field_name, value in normalised.items():
             set_(self, field_name, value)
 
     @classmethod

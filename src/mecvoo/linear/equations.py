@@ -35,8 +35,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from mecvoo._backend import Real
-from mecvoo.linear.states import Reference, check_axes
+from mecvoo.linear.states import FINITE_VALUE, Reference, check_axes
 
 __all__ = [
     "LATERAL_DERIVATIVES",
@@ -75,13 +74,9 @@ LATERAL_DERIVATIVES = tuple(name for group in _LAT_GROUPS.values() for name in g
 LATERAL_PER_V = tuple(_LAT_GROUPS)
 
 
-#: A derivative's value: a finite number or a sympy expression (checked by the package's kinds).
-_DERIVATIVE_VALUE = Real("a finite number or a sympy expression", finite=True, array=False)
-
-
 def number(name: str, value: Any):
     """``value`` as a float (or a sympy expression); TypeError or ValueError naming ``name``."""
-    value, _ = _DERIVATIVE_VALUE.normalise(value, name)
+    value, _ = FINITE_VALUE.normalise(value, name)
     return value if isinstance(value, sp.Basic) else float(value)
 
 

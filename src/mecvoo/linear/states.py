@@ -84,8 +84,9 @@ def canonical_name(name: str) -> str:
     return _ALIASES.get(name, name)
 
 
-#: The kinds of a reference condition's values (sympy expressions allowed).
-_REFERENCE_VALUE = Real("a finite number or a sympy expression", finite=True, array=False)
+#: The kinds of a reference condition's values, and of published derivatives
+#: (:mod:`mecvoo.linear.equations`): sympy expressions allowed.
+FINITE_VALUE = Real("a finite number or a sympy expression", finite=True, array=False)
 _AIRSPEED = Real("a positive airspeed or a sympy expression", low=0.0, open_low=True,
                  finite=True, array=False, example=100.0)  # fmt: skip
 
@@ -112,7 +113,7 @@ class Reference:
             object.__setattr__(self, "theta0", self.alpha0)
         symbolic = False
         for name in ("V", "alpha0", "theta0", "beta0", "phi0", "g"):
-            kind = _AIRSPEED if name == "V" else _REFERENCE_VALUE
+            kind = _AIRSPEED if name == "V" else FINITE_VALUE
             value, _ = kind.normalise(getattr(self, name), f"Reference.{name}")
             if isinstance(value, sp.Basic):
                 symbolic = True
